@@ -1,0 +1,47 @@
+"""The `c4drake` command: one entry point, one sub-command per job.
+
+Each sub-command lives in the module that owns its concept and registers
+itself here through ``add_parser(subparsers)``; this file only wires them up,
+so adding a command never means editing another module's code.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from typing import Sequence
+
+# (module, attribute) pairs; each provides add_parser(subparsers) that sets `func`.
+COMMANDS: list[tuple[str, str]] = [
+    ("c4drake.cli_rules", "add_parser"),
+]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="c4drake",
+        description="Teach a simulated Baxter robot Connect Four and its variants, then play it.")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for module, attr in COMMANDS:
+        getattr(importlib.import_module(module), attr)(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 0
+    try:
+        return int(args.func(args) or 0)
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return 130
+    except (ValueError, OSError) as e:  # our domain errors are ValueErrors with one-line messages
+        print(f"c4drake: error: {e}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
