@@ -52,13 +52,14 @@ class Board:
         if not lines:
             raise BoardError("board text is empty")
         n_rows = len(lines)
+        for i, line in enumerate(lines):
+            if not isinstance(line, str):
+                raise BoardError(f"board row {n_rows - 1 - i} is not a string: {line!r}")
         if rows is not None and n_rows != rows:
             raise BoardError(f"board text has {n_rows} rows, expected {rows}")
         n_cols = columns if columns is not None else len(lines[0])
         board = cls(n_rows, n_cols)
         for i, line in enumerate(lines):
-            if not isinstance(line, str):
-                raise BoardError(f"board row {n_rows - 1 - i} is not a string: {line!r}")
             r = n_rows - 1 - i
             if len(line) != n_cols:
                 raise BoardError(f"board row {r} (text line {i + 1}) has {len(line)} columns, expected {n_cols}")
