@@ -38,6 +38,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # e.g. `c4drake rules standard | head`
+        sys.stderr.close()
+        return 0
     except (ValueError, OSError) as e:  # our domain errors are ValueErrors with one-line messages
         print(f"c4drake: error: {e}", file=sys.stderr)
         return 2
