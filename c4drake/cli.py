@@ -14,6 +14,7 @@ from typing import Sequence
 # (module, attribute) pairs; each provides add_parser(subparsers) that sets `func`.
 COMMANDS: list[tuple[str, str]] = [
     ("c4drake.cli_rules", "add_parser"),
+    ("c4drake.cli_dialogue", "add_parser"),
 ]
 
 
@@ -29,7 +30,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    from .cli_dialogue import dialogue_argv  # no sub-command (or only dialogue options) = the dialogue
+    args = parser.parse_args(dialogue_argv(sys.argv[1:] if argv is None else argv))
     if not getattr(args, "func", None):
         parser.print_help()
         return 0

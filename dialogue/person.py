@@ -1,0 +1,111 @@
+"""A simulated person who types into the dialogue: the learner's simulated teacher, plus play.
+
+`c4drake demo` uses it to run a whole session with nobody at the terminal:
+the same `Dialogue`, the same robot, only the lines come from here. The
+teacher (`c4drake.teacher.SimulatedTeacher`) holds the truth rules, so every
+answer is what an honest person holding those rules would give.
+"""
+from __future__ import annotations
+
+import random
+from typing import Any, Callable
+
+from c4drake.board import RED, Board
+from c4drake.rules import RuleSet
+
+from .core import Dialogue, Phase
+
+
+def drop_lines(board: Board) -> list[str]:
+    """The lines a person types to build ``board``: bottom-up, so gravity holds."""
+    return [f"{c}" if board[r, c] != RED else f"r {c}" for r, c in board.chips()]
+
+
+class SimulatedPerson:
+    """Answers every robot question from a `SimulatedTeacher` and plays with a search of the truth."""
+
+    def __init__(self, teacher: Any, truth: RuleSet, games: int = 1, level: str = "3",
+                 person_level: str | int = 1, seed: int = 0) -> None:
+        self.teacher = teacher
+        self.truth = truth
+        self.games = games
+        self.level = level
+        self.person_level = person_level
+        self.rng = random.Random(seed)
+        self.queue: list[str] = []
+        self.demo: Board | None = None
+        self.starts = 0
+        self._engine: Any = None
+
+    def _demonstrate(self, learned: RuleSet | None) -> Board | None:
+        return self.teacher.demonstrate(learned)
+
+    def reply(self, d: Dialogue) -> str:
+        p = d.phase
+        if p is Phase.PLAYERS:
+            return str(self.teacher.players())
+        if p is Phase.TURNS:
+            return "y" if self.teacher.alternating() else "n"
+        if p is Phase.DEMONSTRATE:
+            if not self.queue:
+                if self.demo is None:
+                    self.demo = self._demonstrate(d.rules)
+                if self.demo is None:
+                    return "quit"
+                if d.demo_board.is_empty():
+                    self.queue = drop_lines(self.demo) + ["done"]
+                else:
+                    self.queue = ["clear"] + drop_lines(self.demo) + ["done"]
+            return self.queue.pop(0)
+        if p is Phase.SEEN:
+            return "y" if d.seen == self.demo else "n"
+        if p is Phase.QUESTION:
+            q = d.question
+            return "y" if self.teacher.is_win(q.board, q.player) else "n"
+        if p is Phase.STATE_BACK:
+            ok = self.teacher.confirm(d.condition, d.example)
+            self.demo = None
+            return "y" if ok else "n"
+        if p is Phase.ANOTHER:
+            self.demo = self._demonstrate(d.rules)
+            return "y" if self.demo is not None else "n"
+        if p is Phase.PLAY_OFFER:
+            return "y" if self.games > 0 else "n"
+        if p is Phase.LEVEL:
+            return self.level
+        if p is Phase.STARTER:
+            self.starts += 1
+            return "me" if self.starts % 2 == 1 else "you"
+        if p is Phase.MOVE:
+            return str(self._move(d))
+        if p is Phase.AGAIN:
+            return "y" if d.games_played < self.games else "n"
+        if p is Phase.QUIT_ASK:
+            return "y"
+        return "quit"
+
+    def _move(self, d: Dialogue) -> int:
+        from c4drake.engine import Engine
+
+        g = d.game
+        assert g is not None
+        if self._engine is None:
+            self._engine = Engine(self.truth)
+        choice = self._engine.choose(g.board, g.person, level=self.person_level, time_limit=0.5)
+        return int(choice.column)
+
+
+def run_scripted(d: Dialogue, person: SimulatedPerson, echo: Callable[[str], None],
+                 max_lines: int = 5000) -> int:
+    """Drive ``d`` with ``person``'s lines until it ends; each line is echoed as typed."""
+    d.start()
+    for _ in range(max_lines):
+        if d.finished:
+            return d.exit_code
+        line = person.reply(d)
+        echo(f"{d.prompt()}{line}")
+        d.handle(line)
+    raise RuntimeError(f"the demo did not finish within {max_lines} lines (phase: {d.phase.value})")
+
+
+__all__ = ["SimulatedPerson", "drop_lines", "run_scripted"]

@@ -1,0 +1,82 @@
+"""The terminal side of the dialogue, on prompt_toolkit.
+
+Why a `PromptSession` and not a full-screen `Application`: the conversation
+is turn-taking, one line at a time, and the person should be able to scroll
+back through the pictures and boards already shown. A PromptSession gives line
+editing and history, a bottom toolbar (phase, question k of budget) and
+per-prompt key bindings (single-key y/n) while leaving everything printed in
+the terminal's own scrollback; a full-screen layout would hide it.
+"""
+from __future__ import annotations
+
+import os
+from typing import Callable
+
+from prompt_toolkit import PromptSession
+from prompt_toolkit.filters import Condition
+from prompt_toolkit.formatted_text import ANSI
+from prompt_toolkit.input import Input
+from prompt_toolkit.key_binding import KeyBindings
+from prompt_toolkit.output import ColorDepth, Output
+from prompt_toolkit.shortcuts import print_formatted_text
+
+from .core import Dialogue
+
+BeforePrompt = Callable[[Dialogue], None]
+
+
+def colour_depth() -> ColorDepth | None:
+    """24-bit colour where the terminal says it has it (the pictures need it); else the default."""
+    if os.environ.get("COLORTERM", "").lower() in ("truecolor", "24bit"):
+        return ColorDepth.TRUE_COLOR
+    return None
+
+
+class Shell:
+    """Runs a `Dialogue` on a terminal (or on pipe input and dummy output in tests)."""
+
+    def __init__(self, input: Input | None = None, output: Output | None = None,
+                 before_prompt: BeforePrompt | None = None) -> None:
+        self.session: PromptSession[str] = PromptSession(input=input, output=output)
+        self.depth = colour_depth()
+        self.before_prompt = before_prompt
+        self.dialogue: Dialogue | None = None
+
+    def say(self, text: str) -> None:
+        print_formatted_text(ANSI(text), output=self.session.output, color_depth=self.depth)
+
+    def _bindings(self, dialogue: Dialogue) -> KeyBindings:
+        kb = KeyBindings()
+        yes_no_now = Condition(lambda: dialogue.expects_yes_no()
+                               and not self.session.default_buffer.text)
+
+        def answer(key: str) -> None:
+            @kb.add(key, filter=yes_no_now)
+            @kb.add(key.upper(), filter=yes_no_now)
+            def _(event) -> None:  # type: ignore[no-untyped-def]
+                event.current_buffer.insert_text(key)
+                event.current_buffer.validate_and_handle()
+
+        answer("y")
+        answer("n")
+        return kb
+
+    def run(self, dialogue: Dialogue) -> int:
+        """Talk until the dialogue ends; Ctrl-C and EOF go to the dialogue, which saves."""
+        self.dialogue = dialogue
+        bindings = self._bindings(dialogue)
+        dialogue.start()
+        while not dialogue.finished:
+            if self.before_prompt:
+                self.before_prompt(dialogue)
+            try:
+                line = self.session.prompt(dialogue.prompt(), bottom_toolbar=dialogue.toolbar,
+                                           key_bindings=bindings)
+            except KeyboardInterrupt:
+                dialogue.interrupt()
+                continue
+            except EOFError:
+                dialogue.eof()
+                break
+            dialogue.handle(line)
+        return dialogue.exit_code
