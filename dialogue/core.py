@@ -89,10 +89,51 @@ def parse_level(text: str) -> str | int | None:
     return None
 
 
+NUMBER = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven"}
+
+
 def condition_words(cond: Condition) -> str:
     """Words for a condition: the learner's description when it left one, else its name."""
     desc = cond.extra.get("description")
     return str(desc) if desc else f"the '{cond.name}' pattern"
+
+
+def _line_shape(cells: list[tuple[int, int]]) -> str | None:
+    """'row', 'column', 'diagonal' or 'anti-diagonal' when the cells are consecutive on one line."""
+    if len(cells) < 2:
+        return None
+    cells = sorted(cells)
+    (r0, c0), (r1, c1) = cells[0], cells[1]
+    step = (r1 - r0, c1 - c0)
+    names = {(0, 1): "row", (1, 0): "column", (1, 1): "diagonal", (1, -1): "anti-diagonal"}
+    if step not in names:
+        return None
+    if all((r - r0, c - c0) == (i * step[0], i * step[1]) for i, (r, c) in enumerate(cells)):
+        return names[step]
+    return None
+
+
+def win_words(cond: Condition, player: int) -> str:
+    """How ``player`` won, in a few words: "four red chips in a diagonal"."""
+    own = [(dr, dc) for dr, dc, chip in cond.cells if chip == "own"]
+    n_other = sum(1 for *_, chip in cond.cells if chip == "other")
+    n_empty = sum(1 for *_, chip in cond.cells if chip == "empty")
+    count = NUMBER.get(len(own), str(len(own)))
+    shape = _line_shape(own)
+    if shape:
+        words = f"{count} {NAME[player]} chips in {'an' if shape[0] == 'a' else 'a'} {shape}"
+    else:
+        words = f"{count} {NAME[player]} chips in the '{cond.name}' pattern"
+    extras = []
+    if n_other:
+        extras.append(f"{NUMBER.get(n_other, n_other)} {NAME[other(player)]} chip{'s' if n_other > 1 else ''}")
+    if n_empty:
+        extras.append(f"{NUMBER.get(n_empty, n_empty)} empty cell{'s' if n_empty > 1 else ''}")
+    if extras:
+        words += " with " + " and ".join(extras)
+    if cond.anchors != "any":
+        words += " where you showed me"
+    return words
 
 
 @dataclass
@@ -722,9 +763,9 @@ class Dialogue:
             self.robot("The board is full: it's a draw.")
         else:
             cond = self.rules.winning_condition(g.board, outcome)
-            how = condition_words(cond) if cond else "a way to win"
+            how = win_words(cond, outcome) if cond else "a way to win"
             who = "I win" if outcome == g.robot else "You win"
-            self.robot(f"{who}: {how} ({NAME[outcome]}).")
+            self.robot(f"{who}: {how}.")
         self._game_over()
 
     def _game_over(self) -> None:

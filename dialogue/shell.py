@@ -41,6 +41,7 @@ class Shell:
         self.depth = colour_depth()
         self.before_prompt = before_prompt
         self.dialogue: Dialogue | None = None
+        self._answered_by_key: str | None = None
 
     def say(self, text: str) -> None:
         print_formatted_text(ANSI(text), output=self.session.output, color_depth=self.depth)
@@ -54,6 +55,7 @@ class Shell:
             @kb.add(key, filter=yes_no_now)
             @kb.add(key.upper(), filter=yes_no_now)
             def _(event) -> None:  # type: ignore[no-untyped-def]
+                self._answered_by_key = key
                 event.current_buffer.insert_text(key)
                 event.current_buffer.validate_and_handle()
 
@@ -61,11 +63,25 @@ class Shell:
         answer("n")
         return kb
 
+    def _leftover(self, line: str, previous_key: str | None) -> bool:
+        """True for the tail of a 'yes'/'no' typed out after its first key already answered.
+
+        Single-key y/n answers at once, so a person who types "yes" + Enter leaves
+        "es" + Enter for the next prompt; that tail (or the bare Enter) is dropped
+        instead of being answered as an unknown word.
+        """
+        if previous_key is None:
+            return False
+        rest = line.strip().lower()
+        return rest == "" or any(w[0] == previous_key and w[1:] == rest
+                                 for w in ("yes", "yeah", "yep", "no", "nope"))
+
     def run(self, dialogue: Dialogue) -> int:
         """Talk until the dialogue ends; Ctrl-C and EOF go to the dialogue, which saves."""
         self.dialogue = dialogue
         bindings = self._bindings(dialogue)
         dialogue.start()
+        previous_key: str | None = None
         while not dialogue.finished:
             if self.before_prompt:
                 self.before_prompt(dialogue)
@@ -73,10 +89,16 @@ class Shell:
                 line = self.session.prompt(dialogue.prompt(), bottom_toolbar=dialogue.toolbar,
                                            key_bindings=bindings)
             except KeyboardInterrupt:
+                self._answered_by_key = previous_key = None
                 dialogue.interrupt()
                 continue
             except EOFError:
                 dialogue.eof()
                 break
+            by_key, self._answered_by_key = self._answered_by_key, None
+            if self._leftover(line, previous_key):
+                previous_key = None
+                continue
+            previous_key = by_key
             dialogue.handle(line)
         return dialogue.exit_code
