@@ -1,0 +1,168 @@
+"""The robot-only planning model: Baxter plus static copies of the board, table
+and feeder collision geometry.
+
+Why a separate plant: inverse kinematics on the full 42-chip station plant is
+slow and fails (DRAKE-NOTES), while the arm only needs to know where the static
+obstacles are. Obstacle shapes are copied from the station's SceneGraph, so no
+board or table dimension is written twice; the board can be placed at a
+*measured* pose (board localisation) instead of its modelled one.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from pydrake.geometry import (
+    Cylinder, GeometryInstance, MakePhongIllustrationProperties, ProximityProperties, Role, SceneGraph, Shape,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
+from pydrake.multibody.tree import ModelInstanceIndex, SpatialInertia
+from pydrake.systems.framework import Context, Diagram, DiagramBuilder
+
+MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+BAXTER_URL = "package://c4drake/baxter/baxter.urdf"
+TIP_FRAME = "right_suction_tip"
+
+RIGHT_ARM = tuple(f"right_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2"))
+LEFT_ARM = tuple(f"left_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2"))
+HEAD = ("head_pan",)
+
+# The maker's "untucked" right arm: the IK posture the arm prefers (a cost pulls
+# solutions toward it, which keeps them unique and reproducible).
+RIGHT_UNTUCKED = np.array([0.08, -1.0, 1.19, 1.94, -0.67, 1.03, 0.50])
+# Left arm swung out to the robot's left and raised, away from the board and out
+# of the robot camera's view; held there for the whole game.
+LEFT_PARKED = np.array([0.9, -0.6, -1.19, 1.94, 0.67, 1.03, -0.50])
+HEAD_PAN = np.array([0.0])
+
+
+@dataclass(frozen=True)
+class Obstacle:
+    """One static collision shape of the scene, posed in the world."""
+    name: str
+    kind: str  # "board", "table" or "feeder"
+    shape: Shape
+    X_WG: RigidTransform
+
+
+@dataclass(frozen=True)
+class SceneFrames:
+    """What the arm needs from the scene, all read from the station's plant.
+
+    slot_poses[c]: world pose of `slot_c` (top opening of column c; x axis
+    toward the person = the chip axis in the board). pick: `feeder::pick`.
+    """
+    X_W_base: RigidTransform
+    slot_poses: tuple[RigidTransform, ...]
+    pick: RigidTransform
+    chip_radius: float
+    chip_thickness: float
+    obstacles: tuple[Obstacle, ...] = field(default_factory=tuple)
+
+    @property
+    def columns(self) -> int:
+        return len(self.slot_poses)
+
+    def held_chip_offset(self) -> float:
+        """Distance from the cup tip to a held chip's centre along the tip z (the contract)."""
+        return self.chip_thickness / 2 + 0.0005
+
+    def with_board_pose(self, X_W_board_measured: RigidTransform, X_W_board_model: RigidTransform) -> "SceneFrames":
+        """The same scene with the board (its slots and obstacle shapes) moved from
+        its modelled pose to a measured one."""
+        X_move = X_W_board_measured @ X_W_board_model.inverse()
+        obstacles = tuple(Obstacle(o.name, o.kind, o.shape, X_move @ o.X_WG) if o.kind == "board" else o
+                          for o in self.obstacles)
+        return SceneFrames(self.X_W_base, tuple(X_move @ X for X in self.slot_poses), self.pick,
+                           self.chip_radius, self.chip_thickness, obstacles)
+
+
+def add_baxter(plant: MultibodyPlant, X_W_base: RigidTransform) -> ModelInstanceIndex:
+    """Parses our Baxter URDF into `plant` and welds its base at `X_W_base`."""
+    parser = Parser(plant)
+    parser.package_map().AddPackageXml(str(MODELS_DIR / "package.xml"))
+    (baxter,) = parser.AddModelsFromUrl(BAXTER_URL)
+    plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base", baxter), X_W_base)
+    return baxter
+
+
+class PlanningModel:
+    """Robot-only plant + SceneGraph with the obstacles and a phantom held chip.
+
+    The phantom chip sits on the suction cup at the held-chip pose so that the
+    carried chip's clearance is part of every distance query (it is there even
+    when nothing is held, which only makes checks more conservative).
+    """
+
+    def __init__(self, frames: SceneFrames):
+        self.frames = frames
+        builder = DiagramBuilder()
+        self.plant, self.scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+        plant = self.plant
+        self.baxter = add_baxter(plant, frames.X_W_base)
+        self.tip = plant.GetFrameByName(TIP_FRAME, self.baxter)
+        self.obstacle_ids: dict[str, list] = {"board": [], "table": [], "feeder": []}
+        obstacles = plant.AddModelInstance("obstacles")
+        body = plant.AddRigidBody("static_obstacles", obstacles, SpatialInertia.Zero())
+        plant.WeldFrames(plant.world_frame(), body.body_frame(), RigidTransform())
+        for o in frames.obstacles:
+            gid = plant.RegisterCollisionGeometry(body, o.X_WG, o.shape, o.name, ProximityProperties())
+            plant.RegisterVisualGeometry(body, o.X_WG, o.shape, o.name + "_visual", np.array([0.2, 0.3, 0.8, 0.4]))
+            self.obstacle_ids[o.kind].append(gid)
+        cup = self.tip.body()
+        X_cup_chip = self.tip.GetFixedPoseInBodyFrame() @ RigidTransform([0, 0, frames.held_chip_offset()])
+        chip = Cylinder(frames.chip_radius, frames.chip_thickness)
+        self.held_chip_id = plant.RegisterCollisionGeometry(cup, X_cup_chip, chip, "held_chip", ProximityProperties())
+        plant.Finalize()
+        self.diagram: Diagram = builder.Build()
+        self.context: Context = self.diagram.CreateDefaultContext()
+        self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
+        self.sg_context = self.scene_graph.GetMyContextFromRoot(self.context)
+        self.robot_ids = set(self.scene_graph.model_inspector().GetGeometryIds(
+            self._all_geometry_set(), Role.kProximity)) - {g for ids in self.obstacle_ids.values() for g in ids}
+
+        self.right_index = np.array([self._q_index(j) for j in RIGHT_ARM])
+        self.fixed_index = np.array([self._q_index(j) for j in LEFT_ARM + HEAD])
+        self.q_fixed = np.concatenate([LEFT_PARKED, HEAD_PAN])
+        self.lower = plant.GetPositionLowerLimits()[self.right_index]
+        self.upper = plant.GetPositionUpperLimits()[self.right_index]
+        self.velocity_limits = plant.GetVelocityUpperLimits()[self.right_index]
+
+    def _all_geometry_set(self):
+        from pydrake.geometry import GeometrySet
+        inspector = self.scene_graph.model_inspector()
+        return GeometrySet(inspector.GetAllGeometryIds())
+
+    def _q_index(self, joint: str) -> int:
+        return self.plant.GetJointByName(joint, self.baxter).position_start()
+
+    def full_q(self, q_right: np.ndarray) -> np.ndarray:
+        """Right-arm joints -> all plant positions (left arm and head at their fixed pose)."""
+        q = np.zeros(self.plant.num_positions())
+        q[self.right_index] = q_right
+        q[self.fixed_index] = self.q_fixed
+        return q
+
+    def set_right(self, q_right: np.ndarray) -> None:
+        self.plant.SetPositions(self.plant_context, self.full_q(q_right))
+
+    def tip_pose(self, q_right: np.ndarray) -> RigidTransform:
+        self.set_right(q_right)
+        return self.tip.CalcPoseInWorld(self.plant_context)
+
+    def clearances(self, q_right: np.ndarray, max_distance: float = 0.2) -> dict[str, float]:
+        """Smallest signed distance from the robot (with the phantom chip) to each
+        obstacle kind, and to itself ("self"), capped at `max_distance`."""
+        self.set_right(q_right)
+        query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
+        out = {"board": max_distance, "table": max_distance, "feeder": max_distance, "self": max_distance}
+        kind_of = {g: k for k, ids in self.obstacle_ids.items() for g in ids}
+        for pair in query.ComputeSignedDistancePairwiseClosestPoints(max_distance):
+            kinds = {kind_of.get(pair.id_A), kind_of.get(pair.id_B)}
+            kinds.discard(None)
+            key = kinds.pop() if kinds else "self"
+            out[key] = min(out[key], pair.distance)
+        return out
