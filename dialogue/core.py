@@ -276,6 +276,13 @@ class Dialogue:
         self.save()
         self._finish("Goodbye.")
 
+    def failure(self, error: Exception) -> None:
+        """Something inside the robot failed: say so in one line, keep what was learned, go on."""
+        self.robot(f"Something went wrong inside me ({type(error).__name__}: {error}).")
+        if self.rules is not None and self.rules.conditions:
+            self.save()
+        self._reask()
+
     # -- saving ---------------------------------------------------------------
     def save(self) -> Path | None:
         """Write every confirmed condition (atomically); say where. Nothing to save: say so."""
@@ -341,7 +348,10 @@ class Dialogue:
             self._ask_starter()
         elif p is Phase.MOVE and self.game:
             self._show_board(self.game.board)
-            self.robot(f"Your move: which column? (you play {NAME[self.game.person]})")
+            if self._robots_turn():
+                self._robot_turn()
+            else:
+                self.robot(f"Your move: which column? (you play {NAME[self.game.person]})")
         elif p is Phase.AGAIN:
             self.robot("Again?")
 
@@ -720,6 +730,13 @@ class Dialogue:
         self._after_move(f"You dropped a {NAME[g.person]} chip in column {column}.")
         if self.phase is Phase.MOVE:
             self._robot_turn()
+
+    def _robots_turn(self) -> bool:
+        """Whose turn it is, from the moves made (yellow started); True after an interrupted robot move."""
+        g = self.game
+        assert g is not None
+        yellow_to_move = len(g.moves) % 2 == 0
+        return yellow_to_move == (g.robot == YELLOW)
 
     def _robot_turn(self) -> None:
         g = self.game

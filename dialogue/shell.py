@@ -100,5 +100,10 @@ class Shell:
                 previous_key = None
                 continue
             previous_key = by_key
-            dialogue.handle(line)
+            try:
+                dialogue.handle(line)
+            except KeyboardInterrupt:  # Ctrl-C while the arm moved or the robot thought
+                dialogue.interrupt()
+            except Exception as e:  # a fault inside the robot must not lose what was taught
+                dialogue.failure(e)
         return dialogue.exit_code
