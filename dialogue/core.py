@@ -281,7 +281,12 @@ class Dialogue:
         self.robot(f"Something went wrong inside me ({type(error).__name__}: {error}).")
         if self.rules is not None and self.rules.conditions:
             self.save()
-        self._reask()
+        try:
+            self._reask()
+        except Exception as again:  # the same fault twice: stop cleanly rather than loop
+            self.robot(f"It failed again ({again}), so I have to stop.")
+            self.exit_code = 1
+            self.phase = Phase.DONE
 
     # -- saving ---------------------------------------------------------------
     def save(self) -> Path | None:
