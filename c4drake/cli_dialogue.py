@@ -7,6 +7,7 @@ with `--rules`, play at once with rules learned before.
 from __future__ import annotations
 
 import argparse
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -35,7 +36,8 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="seconds the robot may think per move (default 2)")
     p.add_argument("--no-pictures", action="store_true",
                    help="show question boards as text instead of rendered pictures")
-    p.add_argument("--picture-width", type=int, default=56, help="picture width in characters")
+    p.add_argument("--picture-width", type=int, default=None,
+                   help="picture width in characters (default: fits the terminal, at most 64)")
     p.add_argument("--pictures-dir", type=Path, default=None,
                    help="where question pictures are saved (default: in the data directory)")
 
@@ -76,8 +78,9 @@ def _settings(args: argparse.Namespace, rules_path: Path, pictures: bool) -> Any
     if args.budget < 1:
         raise ValueError(f"--budget must be at least 1, got {args.budget}")
     folder = args.pictures_dir or pictures_dir() / time.strftime("%Y%m%d-%H%M%S")
+    width = args.picture_width or max(16, min(64, shutil.get_terminal_size().columns - 2))
     return Settings(rules_path=rules_path, budget=args.budget, pictures=pictures,
-                    picture_width=args.picture_width, pictures_dir=folder,
+                    picture_width=width, pictures_dir=folder,
                     time_limit=args.time_limit, default_level=args.level)
 
 

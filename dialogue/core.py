@@ -442,6 +442,10 @@ class Dialogue:
             self._demonstration_done()
             return
         if low == "show":
+            if self.settings.pictures:
+                path, image = self._picture(None, "board")
+                self.say(self._halfblocks(image))
+                self.robot(f"(picture saved to {path})")
             self._show_demo_board()
             return
         if low == "clear":
@@ -773,11 +777,14 @@ class Dialogue:
         self.robot(words)
         if seen is None:
             seen = self._look()
-        self.say(g.board.ansi(highlight=[g.board.history[-1]]))
-        if seen is not None and seen != g.board:
+        if seen is None or seen == g.board:
+            self.robot("The board, as my camera reads it:" if seen is not None else "The board:")
+            self.say(g.board.ansi(highlight=[g.board.history[-1]]))
+        else:
             self.robot("My camera sees something different from the moves we made:")
             self._show_board(seen)
-            self.robot("I'll go by the moves we made.")
+            self.robot("I'll go by the moves we made:")
+            self.say(g.board.ansi(highlight=[g.board.history[-1]]))
         outcome = self.rules.outcome_after_move(g.board)
         if outcome is None:
             return
