@@ -1,0 +1,485 @@
+"""The play engine: search over whatever win conditions the robot was taught.
+
+An :class:`Engine` compiles a :class:`~c4drake.rules.RuleSet` once into
+bitmask tables (one own/other/empty triple per placement of every condition,
+plus per-cell lists for incremental win tests) and hands them to the search
+kernel in :mod:`c4drake.search_kernel` (numba-compiled; a pure-Python copy
+serves boards too big for one 64-bit word). Nothing in the search knows about
+rows or diagonals, so every taught variant is played the same way.
+
+Levels (``Engine.choose(level=...)``):
+
+* ``"paper"`` -- what Ayub & Wagner's robot did: minimax to depth 2 (its own
+  move and the person's reply), leaves scored by the heuristic below, wins and
+  losses inside those two plies seen exactly. No transposition table, no
+  extra look-ahead; equal moves are broken by ``rng`` (centre first without).
+* ``1`` .. ``5`` -- gentle to strong: fixed depths 1, 2, 4 and 6 with random
+  noise on the move values (and, at 1 and 2, an occasional random move) so a
+  child is not beaten the same way twice; 5 is iterative deepening over the
+  whole time limit after a short attempt at an exact solve.
+* ``"perfect"`` -- an exact solve first; if that does not finish inside most
+  of the limit, the strongest iterative-deepening search in what is left.
+
+The heuristic counts, for each side, the placements still open (no cell
+spoiled by the wrong chip), weighted by how few cells each one still misses.
+"""
+from __future__ import annotations
+
+import importlib.util
+import random
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from . import search_kernel as _jit_kernel
+from .board import RED, YELLOW, Board, BoardError, other
+from .rules import RuleSet, bitboards
+
+SCALE = _jit_kernel.SCALE
+EXACT_DEPTH = _jit_kernel.EXACT_DEPTH
+INF = SCALE * 1000
+LEVELS: tuple[str | int, ...] = ("paper", 1, 2, 3, 4, 5, "perfect")
+WEIGHTS = (0, 64, 16, 4, 1)  # heuristic weight by cells a placement still misses
+MAX_JIT_BITS = 62  # keys stay below 2**63 in numba's int64
+
+# level -> (fixed depth or None for "until the time runs out", noise sigma, chance of a random move)
+_LEVEL_PLAN: dict[int, tuple[int | None, float, float]] = {
+    1: (1, 80.0, 0.30), 2: (2, 30.0, 0.10), 3: (4, 10.0, 0.0), 4: (6, 3.0, 0.0), 5: (None, 0.0, 0.0)}
+_WORDS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven", 8: "eight"}
+
+
+class EngineError(ValueError):
+    """A request the engine cannot serve (finished game, bad level); one-line message."""
+
+
+@dataclass
+class Choice:
+    """The engine's move and what it knows about it."""
+
+    column: int
+    value: int | None  # +1 / 0 / -1 for the player who moves, when exact
+    exact: bool
+    depth: int
+    nodes: int
+    seconds: float
+    best_moves: list[int] = field(default_factory=list)
+    reason: str | None = None
+    plies: int | None = None  # moves until the end with best play, when exact
+    score: int = 0  # raw search score (heuristic units), for logs and benches
+
+
+@dataclass
+class Analysis:
+    """Result of :meth:`Engine.solve`; ``to_dict`` is the `analyze --json` output."""
+
+    value: int | None
+    plies: int | None
+    exact: bool
+    best_moves: list[int]
+    depth: int
+    nodes: int
+    seconds: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+def _pure_kernel():
+    """The kernel module loaded a second time, uncompiled (see search_kernel's docstring)."""
+    spec = importlib.util.spec_from_file_location("c4drake.search_kernel_pure", Path(_jit_kernel.__file__))
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+_PURE = None
+_WARM: list[bool] = []
+
+
+def _kernel_for(bits: int):
+    global _PURE
+    if bits <= MAX_JIT_BITS and not _jit_kernel.PURE:
+        return _jit_kernel
+    if _PURE is None:
+        _PURE = _pure_kernel()
+    return _PURE
+
+
+def _rng(rng: Any) -> Any:
+    if rng is None or isinstance(rng, (int, np.integer)):
+        return random.Random(None if rng is None else int(rng))
+    return rng
+
+
+def _uniform(rng: Any) -> float:
+    return float(rng.random())
+
+
+def _gauss(rng: Any, sigma: float) -> float:
+    if hasattr(rng, "gauss"):
+        return float(rng.gauss(0.0, sigma))
+    return float(rng.normal(0.0, sigma))
+
+
+def _pick(rng: Any, items: list[int]) -> int:
+    return items[int(_uniform(rng) * len(items)) % len(items)]
+
+
+class _Position:
+    """Search state of a board: bitboards for the side to move, heights, chip count."""
+
+    def __init__(self, engine: "Engine", board: Board, player: int) -> None:
+        y, r = bitboards(board)
+        self.p = 0 if player == YELLOW else 1
+        self.mine, self.theirs = (y, r) if player == YELLOW else (r, y)
+        self.n = sum(board.heights)
+        self.hts = engine._int_array(board.heights)
+        self.legal = [c for c in engine.order if board.heights[c] < board.rows]
+
+
+class Engine:
+    """Negamax with alpha-beta, iterative deepening, a transposition table and
+    exact solving, compiled from one rule set."""
+
+    def __init__(self, rules: RuleSet, tt_bits: int = 20) -> None:
+        self.rules = rules
+        self.rows, self.columns = rules.rows, rules.columns
+        R, C = self.rows, self.columns
+        self.bits = C * (R + 1)
+        self.cells = R * C
+        self.k = _kernel_for(self.bits)
+        self.pure = self.k is not _jit_kernel
+        centre = (C - 1) / 2
+        self.order = sorted(range(C), key=lambda c: (abs(c - centre), c))
+        self._compile(tt_bits)
+        self._warm_up()
+
+    def _warm_up(self) -> None:
+        """Load (or compile) the kernel before any clock starts, once per process."""
+        if self.pure or _WARM:
+            return
+        pos = _Position(self, Board(self.rows, self.columns), YELLOW)
+        self._start(60.0)
+        self.k.threats(self.T, 0, 0, 0)
+        self.k.wins_other(self.T, 0, 0, 0, 0)
+        self._deepen(pos, 2)
+        _WARM.append(True)
+
+    # -- compilation ------------------------------------------------------
+    def _int_array(self, values: Any) -> Any:
+        return [int(v) for v in values] if self.pure else np.array(values, dtype=np.int64)
+
+    def _compile(self, tt_bits: int) -> None:
+        rules, R, C, B = self.rules, self.rows, self.columns, self.bits
+        own, oth, emp, size, lo = [], [], [], [], [0]
+        self.placement_names: list[list[tuple[str, int, int, int]]] = [[], []]
+        own_lists: list[list[int]] = [[] for _ in range(2 * B)]
+        oth_lists: list[list[int]] = [[] for _ in range(2 * B)]
+        has_other = has_empty = 0
+        for q, player in enumerate((YELLOW, RED)):
+            for ci, pl in rules.placements[player]:
+                i = len(own)
+                own.append(pl.own)
+                oth.append(pl.other)
+                emp.append(pl.empty)
+                size.append(bin(pl.own | pl.other).count("1"))
+                has_other |= int(pl.other != 0)
+                has_empty |= int(pl.empty != 0)
+                self.placement_names[q].append((rules.conditions[ci].name, pl.own, pl.other, pl.empty))
+                for mask, lists in ((pl.own, own_lists), (pl.other, oth_lists)):
+                    m = mask
+                    while m:
+                        low = m & -m
+                        lists[q * B + low.bit_length() - 1].append(i)
+                        m ^= low
+            lo.append(len(own))
+
+        def csr(lists: list[list[int]]) -> tuple[list[int], list[int]]:
+            ptr, idx = [0], []
+            for lst in lists:
+                idx.extend(lst)
+                ptr.append(len(idx))
+            return ptr, idx + [0]  # never empty: numba needs a typed array
+
+        own_ptr, own_idx = csr(own_lists)
+        oth_ptr, oth_idx = csr(oth_lists)
+        bottom = sum(1 << (c * (R + 1)) for c in range(C))
+        self.has_other, self.has_empty = has_other, has_empty
+        arr = self._int_array
+        self.T = self.k.Tables(arr(own or [0]), arr(oth or [0]), arr(emp or [0]), arr(lo), arr(size or [0]),
+                               arr(WEIGHTS), arr(own_ptr), arr(own_idx), arr(oth_ptr), arr(oth_idx),
+                               arr([R, C, B, self.cells, has_other, has_empty, bottom]), arr(self.order))
+        n_tt = 1 << (min(tt_bits, 16) if self.pure else tt_bits)
+        if self.pure:
+            self.tt = self.k.TT([0] * n_tt, [0] * n_tt, [0] * n_tt, [0] * n_tt, [0] * n_tt)
+            self.buf = [0] * ((self.cells + 2) * 2 * C)
+            self.cnt = [0, 0, 0]
+            self.ctrl = [0.0]
+        else:
+            self.tt = self.k.TT(np.zeros(n_tt, np.int64), np.zeros(n_tt, np.int64), np.zeros(n_tt, np.int8),
+                                np.zeros(n_tt, np.int16), np.zeros(n_tt, np.int8))
+            self.buf = np.zeros((self.cells + 2) * 2 * C, np.int64)
+            self.cnt = np.zeros(3, np.int64)
+            self.ctrl = np.zeros(1, np.float64)
+
+    def clear(self) -> None:
+        """Forget the transposition table (benches use it for cold timings)."""
+        for a in (self.tt.key, self.tt.val, self.tt.flag, self.tt.depth, self.tt.move):
+            for i in range(len(a)) if self.pure else [slice(None)]:
+                a[i] = 0
+
+    # -- position handling --------------------------------------------------
+    def _position(self, board: Board, player: int) -> _Position:
+        if (board.rows, board.columns) != (self.rows, self.columns):
+            raise BoardError(f"board is {board.rows} x {board.columns}, rules are for {self.rows} x {self.columns}")
+        if player not in (YELLOW, RED):
+            raise EngineError(f"player must be 1 (yellow) or 2 (red), got {player!r}")
+        for p in (YELLOW, RED):
+            if self.rules.is_win(board, p):
+                raise EngineError(f"the game is already over: {'yellow' if p == YELLOW else 'red'} has won")
+        if board.is_full():
+            raise EngineError("the game is already over: the board is full")
+        return _Position(self, board, player)
+
+    def _start(self, time_limit: float) -> float:
+        if not time_limit > 0:
+            raise EngineError(f"time limit must be positive, got {time_limit}")
+        t0 = time.perf_counter()
+        self.ctrl[0] = t0 + time_limit
+        self.cnt[0] = self.cnt[1] = self.cnt[2] = 0
+        return t0
+
+    def _aborted(self) -> bool:
+        return bool(self.cnt[1])
+
+    def _move_value(self, pos: _Position, c: int, depth: int, alpha: int, beta: int, use_tt: bool = True) -> int:
+        """Score of playing column c for the side to move (spec outcome order first)."""
+        k, T, R = self.k, self.T, self.rows
+        h = int(pos.hts[c])
+        b = c * (R + 1) + h
+        nm = pos.mine | (1 << b)
+        if k.wins_own(T, pos.p, nm, pos.theirs, b):
+            return SCALE * (self.cells - pos.n)
+        if self.has_other and k.wins_other(T, 1 - pos.p, pos.theirs, nm, b):
+            return -SCALE * (self.cells - pos.n)
+        if pos.n + 1 >= self.cells:
+            return 0
+        pos.hts[c] = h + 1
+        try:
+            return -int(k.negamax(T, self.tt, self.cnt, self.ctrl, self.buf, pos.theirs, nm, 1 - pos.p, pos.hts,
+                                  pos.n + 1, -beta, -alpha, depth - 1, use_tt))
+        finally:
+            pos.hts[c] = h
+
+    def _exact_from_score(self, score: int, n: int) -> tuple[int, int]:
+        """(value, plies) of an exact score at chip count n."""
+        s = score // SCALE
+        if s > 0:
+            return 1, self.cells + 1 - s - n
+        if s < 0:
+            return -1, self.cells + 1 + s - n
+        return 0, self.cells - n
+
+    # -- exact solving ------------------------------------------------------
+    def _solve_exact(self, pos: _Position) -> int | None:
+        """Exact score by null-window bisection; None if the deadline struck first."""
+        lo, hi = -(self.cells - pos.n), self.cells - pos.n
+        while lo < hi:
+            med = (lo + hi) // 2
+            a = med * SCALE
+            r = int(self.k.negamax(self.T, self.tt, self.cnt, self.ctrl, self.buf, pos.mine, pos.theirs, pos.p,
+                                   pos.hts, pos.n, a, a + 1, EXACT_DEPTH, True))
+            if self._aborted():
+                return None
+            if r <= a:
+                hi = med
+            else:
+                lo = med + 1
+        return lo * SCALE
+
+    def _exact_best_moves(self, pos: _Position, score: int) -> list[int] | None:
+        best = []
+        for c in pos.legal:
+            v = self._move_value(pos, c, EXACT_DEPTH, score - 1, score)
+            if self._aborted():
+                return None
+            if v >= score:
+                best.append(c)
+        return best
+
+    # -- heuristic search ---------------------------------------------------
+    def _root_values(self, pos: _Position, depth: int, use_tt: bool) -> dict[int, int] | None:
+        """Full-window value of every move (for levels that add noise); None on abort."""
+        vals = {}
+        for c in pos.legal:
+            vals[c] = self._move_value(pos, c, depth, -INF, INF, use_tt)
+            if self._aborted():
+                return None
+        return vals
+
+    def _deepen(self, pos: _Position, max_depth: int, first: int | None = None) -> tuple[int, int, int, bool] | None:
+        """Iterative deepening until the deadline: (column, score, depth, exact) of the
+        last finished iteration, or None if not even depth 1 finished."""
+        result = None
+        best_c = first if first is not None else pos.legal[0]
+        remaining = self.cells - pos.n
+        for d in range(1, min(max_depth, remaining) + 1):
+            t_it = time.perf_counter()
+            self.cnt[2] = 0
+            alpha, cur_c, cur_v = -INF, None, -INF
+            for c in [best_c] + [m for m in pos.legal if m != best_c]:
+                v = self._move_value(pos, c, d, alpha, INF)
+                if self._aborted():
+                    break
+                if v > cur_v:
+                    cur_c, cur_v = c, v
+                    alpha = max(alpha, v)
+            if self._aborted():
+                break
+            best_c = cur_c
+            exact = abs(cur_v) >= SCALE or not self.cnt[2] or d >= remaining
+            result = (cur_c, cur_v, d, exact)
+            if exact:
+                break
+            now = time.perf_counter()
+            if (now - t_it) * 2.5 > self.ctrl[0] - now:  # the next iteration would not finish
+                break
+        return result
+
+    # -- public API ---------------------------------------------------------
+    def choose(self, board: Board, player: int, level: str | int = 5, time_limit: float = 2.0,
+               rng: Any = None) -> Choice:
+        """Pick a column for ``player`` at a difficulty ``level`` (see the module docstring)."""
+        level = _normal_level(level)
+        pos = self._position(board, player)
+        t0 = self._start(time_limit)
+        seeded = rng is not None
+        rng = _rng(rng)
+        if level == "paper":
+            vals = self._root_values(pos, 2, use_tt=False)
+            choice = self._from_values(pos, vals, 2, 0.0, 0.0, rng if seeded else None, t0)
+        elif level in (1, 2, 3, 4):
+            depth, sigma, p_random = _LEVEL_PLAN[level]
+            vals = self._root_values(pos, depth, use_tt=True)
+            choice = self._from_values(pos, vals, depth, sigma, p_random, rng, t0)
+        else:
+            choice = self._strong(pos, time_limit, t0, rng if seeded else None,
+                                  exact_share=0.25 if level == 5 else 0.6)
+        choice.reason = self.reason(board, player, choice.column)
+        return choice
+
+    def _from_values(self, pos: _Position, vals: dict[int, int] | None, depth: int, sigma: float,
+                     p_random: float, rng: Any, t0: float) -> Choice:
+        if vals is None:  # out of time even at this depth: fall back to a shallower look
+            self.ctrl[0] = time.perf_counter() + 3600
+            self.cnt[1] = 0
+            vals = self._root_values(pos, 1, use_tt=False)
+            depth = 1
+        top = max(vals.values())
+        best = [c for c in pos.legal if vals[c] == top]
+        if p_random and _uniform(rng) < p_random:
+            col = _pick(rng, pos.legal)
+        elif sigma:
+            noisy = {c: v + _gauss(rng, sigma) for c, v in vals.items()}
+            col = max(pos.legal, key=lambda c: noisy[c])
+        else:
+            col = _pick(rng, best) if rng is not None else best[0]
+        v = vals[col]
+        exact = abs(v) >= SCALE
+        value, plies = self._exact_from_score(v, pos.n) if exact else (None, None)
+        return Choice(col, value, exact, depth, int(self.cnt[0]), time.perf_counter() - t0, best, None, plies, v)
+
+    def _strong(self, pos: _Position, time_limit: float, t0: float, rng: Any, exact_share: float) -> Choice:
+        deadline = self.ctrl[0]
+        self.ctrl[0] = t0 + time_limit * exact_share
+        score = self._solve_exact(pos)
+        best = self._exact_best_moves(pos, score) if score is not None else None
+        if score is not None and best:
+            value, plies = self._exact_from_score(score, pos.n)
+            return Choice(_pick(rng, best) if rng is not None else best[0], value, True, self.cells - pos.n,
+                          int(self.cnt[0]), time.perf_counter() - t0, best, None, plies, score)
+        self.ctrl[0] = deadline
+        self.cnt[1] = 0
+        found = self._deepen(pos, self.cells)
+        if found is None:
+            col, v, d, exact = pos.legal[0], 0, 0, False
+        else:
+            col, v, d, exact = found
+        value, plies = self._exact_from_score(v, pos.n) if exact else (None, None)
+        return Choice(col, value, exact, d, int(self.cnt[0]), time.perf_counter() - t0, [col], None, plies, v)
+
+    def solve(self, board: Board, player: int, time_limit: float = 10.0) -> Analysis:
+        """Exact value, plies and every best move if the end is reached in time;
+        otherwise the deepest heuristic search's best move (``exact`` False)."""
+        pos = self._position(board, player)
+        t0 = self._start(time_limit)
+        score = self._solve_exact(pos)
+        best = self._exact_best_moves(pos, score) if score is not None else None
+        if score is not None and best is not None:
+            value, plies = self._exact_from_score(score, pos.n)
+            return Analysis(value, plies, True, sorted(best), self.cells - pos.n, int(self.cnt[0]),
+                            round(time.perf_counter() - t0, 4))
+        nodes = int(self.cnt[0])
+        # the exact attempt used the whole limit; a short heuristic look names a move
+        self.ctrl[0] = time.perf_counter() + min(0.2 * time_limit, 1.0)
+        self.cnt[1] = 0
+        found = self._deepen(pos, self.cells)
+        col, v, d, exact = found if found is not None else (pos.legal[0], 0, 0, False)
+        value, plies = self._exact_from_score(v, pos.n) if exact else (None, None)
+        return Analysis(value, plies, exact, [col], d, nodes + int(self.cnt[0]), round(time.perf_counter() - t0, 4))
+
+    # -- explanations ---------------------------------------------------------
+    def reason(self, board: Board, player: int, column: int) -> str | None:
+        """A short sentence, in the taught conditions' names, when ``column`` wins,
+        blocks an immediate threat, or sets up threats; else None."""
+        R = self.rows
+        pos = _Position(self, board, player)
+        h = int(pos.hts[column])
+        b = 1 << (column * (R + 1) + h)
+        mine, theirs = pos.mine | b, pos.theirs
+        q = pos.p
+        for name, own, oth, emp in self.placement_names[q]:
+            if own & b and own & mine == own and oth & theirs == oth and not (mine | theirs) & emp:
+                return f"this completes my {name}, so I win"
+        blocked = []
+        for name, own, oth, emp in self.placement_names[1 - q]:
+            if own & b and _one_away(own, oth, emp, pos.theirs, pos.mine) == b:
+                blocked.append((bin(own & pos.theirs).count("1") + bin(oth & pos.mine).count("1"), name))
+        if blocked:
+            count, name = max(blocked)
+            return f"I had to block your {_WORDS.get(count, str(count))} in {_article(name)}"
+        made: dict[int, str] = {}
+        for name, own, oth, emp in self.placement_names[q]:
+            if own & b:
+                need = _one_away(own, oth, emp, mine, theirs)
+                if need:
+                    made.setdefault(need, name)
+        if len(made) >= 2:
+            names = sorted(set(made.values()))
+            return f"this makes {_WORDS.get(len(made), str(len(made)))} ways for me to win by {' and '.join(names)}"
+        if made:
+            return f"this sets up a win by {next(iter(made.values()))}"
+        return None
+
+
+def _one_away(own: int, oth: int, emp: int, mine: int, theirs: int) -> int:
+    """The one cell ``mine``'s side still needs for this placement, or 0."""
+    if own & theirs or oth & theirs != oth or (mine | theirs) & emp:
+        return 0
+    need = own & ~mine
+    return need if need and not need & (need - 1) else 0
+
+
+def _article(name: str) -> str:
+    return ("an " if name[:1].lower() in "aeiou" else "a ") + name
+
+
+def _normal_level(level: str | int) -> str | int:
+    if isinstance(level, str) and level.isdigit():
+        level = int(level)
+    if level not in LEVELS:
+        raise EngineError(f"unknown level {level!r}: use paper, 1, 2, 3, 4, 5 or perfect")
+    return level

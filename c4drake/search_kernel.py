@@ -1,0 +1,321 @@
+"""The inner game-tree search, written once for two back ends.
+
+Loaded normally, every function is compiled by numba (``cache=True``), which
+makes exact solving of mid-game positions practical. The engine loads this
+same file a second time under the name ``c4drake.search_kernel_pure``: then
+nothing is compiled and the code runs on plain Python ints, so boards whose
+bit layout does not fit a signed 64-bit word still work, only slower. That is
+why the code below uses nothing but indexing, integer arithmetic and calls to
+its own functions: it must mean the same thing in both worlds.
+
+Bit layout as in :mod:`c4drake.rules`: bit ``c * (rows + 1) + r``.
+
+Scores are from the side to move. A win at absolute chip count ``t`` (the
+number of chips on the board once the game is over) scores
+``SCALE * (cells + 1 - t)``; a loss is the negation; a draw 0. Heuristic
+leaf values stay strictly inside ``(-SCALE, SCALE)``, so every exact score
+outranks every guess, and because ``t`` is absolute a score means the same
+at whatever depth it is stored or read.
+"""
+from __future__ import annotations
+
+import os
+import time
+from collections import namedtuple
+
+PURE = __name__.endswith("_pure") or os.environ.get("C4DRAKE_NO_JIT") == "1"
+if not PURE:
+    try:
+        import numba
+    except ImportError:  # no accelerator: run the same code as plain Python
+        PURE = True
+
+
+def jit(func):
+    """Compile with numba unless this copy of the module is the pure one."""
+    return func if PURE else numba.njit(cache=True)(func)
+
+
+SCALE = 65536
+EXACT_DEPTH = 1000  # "searched to the end": satisfies every depth request
+LOWER, UPPER, EXACT = 1, 2, 3
+CHECK_EVERY = 1023  # nodes between clock reads (mask)
+
+# Compiled rule set. All int64 arrays (lists of ints in the pure copy).
+#   own/oth/emp: masks per placement, player 0 (yellow) first, then player 1
+#   pl_lo: [0, n_yellow, n_yellow + n_red] placement index bounds
+#   size: own + other cell count per placement; weight: eval weight by cells missing
+#   own_ptr/own_idx: CSR, key p*B + bit -> placements of p with an own cell there
+#   oth_ptr/oth_idx: same for "other" cells
+#   geo: [rows, columns, B (bits), cells, has_other, has_empty, bottom_all]
+#   order: columns, centre first
+Tables = namedtuple("Tables", "own oth emp pl_lo size weight own_ptr own_idx oth_ptr oth_idx geo order")
+# Transposition table arrays.
+TT = namedtuple("TT", "key val flag depth move")
+
+if PURE:
+    def now():
+        return time.perf_counter()
+else:
+    @numba.njit(cache=True)
+    def now():
+        with numba.objmode(t="float64"):
+            t = time.perf_counter()
+        return t
+
+
+@jit
+def popcount(x):
+    n = 0
+    while x:
+        x &= x - 1
+        n += 1
+    return n
+
+
+@jit
+def wins_own(T, p, mine, theirs, b):
+    """Does p (chips ``mine``) satisfy a placement with an own cell at bit b?"""
+    key = p * T.geo[2] + b
+    occ = mine | theirs
+    for k in range(T.own_ptr[key], T.own_ptr[key + 1]):
+        i = T.own_idx[k]
+        o = T.own[i]
+        t = T.oth[i]
+        if (mine & o) == o and (theirs & t) == t and (occ & T.emp[i]) == 0:
+            return True
+    return False
+
+
+@jit
+def wins_other(T, p, mine, theirs, b):
+    """Does p satisfy a placement with an "other" cell at bit b (the opponent just played there)?"""
+    key = p * T.geo[2] + b
+    occ = mine | theirs
+    for k in range(T.oth_ptr[key], T.oth_ptr[key + 1]):
+        i = T.oth_idx[k]
+        o = T.own[i]
+        t = T.oth[i]
+        if (mine & o) == o and (theirs & t) == t and (occ & T.emp[i]) == 0:
+            return True
+    return False
+
+
+@jit
+def threats(T, p, mine, theirs):
+    """Empty cells where p, playing there now, would complete one of its placements."""
+    occ = mine | theirs
+    out = 0
+    for i in range(T.pl_lo[p], T.pl_lo[p + 1]):
+        o = T.own[i]
+        t = T.oth[i]
+        if (o & theirs) != 0 or (theirs & t) != t or (occ & T.emp[i]) != 0:
+            continue
+        need = o & ~mine
+        if need != 0 and (need & (need - 1)) == 0:
+            out |= need
+    return out
+
+
+@jit
+def evaluate(T, mine, theirs, p):
+    """Heuristic for the side to move: its live placements minus the opponent's,
+    each weighted by how few cells it still misses."""
+    occ = mine | theirs
+    s = 0
+    for side in range(2):
+        q = p if side == 0 else 1 - p
+        a = mine if side == 0 else theirs
+        z = theirs if side == 0 else mine
+        acc = 0
+        for i in range(T.pl_lo[q], T.pl_lo[q + 1]):
+            o = T.own[i]
+            t = T.oth[i]
+            if (o & z) != 0 or (t & a) != 0 or (occ & T.emp[i]) != 0:
+                continue
+            missing = T.size[i] - popcount(o & a) - popcount(t & z)
+            if missing < 1:
+                missing = 1
+            if missing < len(T.weight):
+                acc += T.weight[missing]
+        s += acc if side == 0 else -acc
+    if s >= SCALE:
+        s = SCALE - 1
+    if s <= -SCALE:
+        s = 1 - SCALE
+    return s
+
+
+@jit
+def tt_index(key, size_mask):
+    h = key ^ (key >> 17) ^ (key >> 31) ^ (key >> 43)
+    return h & size_mask
+
+
+@jit
+def negamax(T, tt, cnt, ctrl, buf, mine, theirs, p, hts, n, alpha, beta, depth, use_tt):
+    """Alpha-beta value of the position for p (chips ``mine``) to move.
+
+    ``hts`` holds column heights (mutated and restored), ``n`` the chip count,
+    ``depth`` the plies left before heuristic leaves. ``cnt`` = [nodes, aborted,
+    horizon reached]; ``ctrl`` = [deadline]. On abort returns 0 and sets cnt[1].
+    """
+    cnt[0] += 1
+    if (cnt[0] & CHECK_EVERY) == 0 and now() > ctrl[0]:
+        cnt[1] = 1
+    if cnt[1] != 0:
+        return 0
+    R = T.geo[0]
+    C = T.geo[1]
+    cells = T.geo[3]
+    has_other = T.geo[4]
+    simple = T.geo[4] == 0 and T.geo[5] == 0
+    o = 1 - p
+    occ = mine | theirs
+
+    if depth <= 0:
+        cnt[2] = 1
+        return evaluate(T, mine, theirs, p)
+    # a move that wins at once is the best there is
+    playable = 0
+    for c in range(C):
+        h = hts[c]
+        if h < R:
+            b = c * (R + 1) + h
+            playable |= 1 << b
+            if wins_own(T, p, mine | (1 << b), theirs, b):
+                return SCALE * (cells - n)
+
+    allowed = playable
+    if simple and depth >= 2:
+        # (two plies of look-ahead, so only where plain minimax would see as far)
+        # without "other"/"empty" cells a threat can only be removed by filling it
+        their_thr = threats(T, o, theirs, mine)
+        forced = their_thr & playable
+        if forced != 0:
+            if (forced & (forced - 1)) != 0:
+                return -SCALE * (cells - n - 1)
+            allowed = forced
+        allowed = allowed & ~(their_thr >> 1)
+        if allowed == 0:
+            return -SCALE * (cells - n - 1)
+        lo_b = cells - n - 3
+        if lo_b < 0:
+            lo_b = 0
+        lo_b = -SCALE * lo_b
+        if alpha < lo_b:
+            alpha = lo_b
+            if alpha >= beta:
+                return alpha
+    hi_b = cells - n - 2 if has_other == 0 else cells - n - 1
+    if hi_b < 0:
+        hi_b = 0
+    hi_b = SCALE * hi_b
+    if beta > hi_b:
+        beta = hi_b
+        if alpha >= beta:
+            return beta
+
+    tt_move = -1
+    key = 0
+    idx = 0
+    if use_tt:
+        key = ((mine + occ + T.geo[6]) << 1) | p
+        idx = tt_index(key, len(tt.key) - 1)
+        if tt.key[idx] == key:
+            tt_move = tt.move[idx]
+            d = tt.depth[idx]
+            if d >= depth:
+                v = tt.val[idx]
+                f = tt.flag[idx]
+                if d < EXACT_DEPTH and -SCALE < v < SCALE:
+                    cnt[2] = 1
+                if f == EXACT:
+                    return v
+                if f == LOWER and v > alpha:
+                    alpha = v
+                elif f == UPPER and v < beta:
+                    beta = v
+                if alpha >= beta:
+                    return v
+    alpha0 = alpha
+
+    # order the moves: table move, then most new threats, then centre first
+    base = n * 2 * C
+    m = 0
+    for i in range(C):
+        c = T.order[i]
+        h = hts[c]
+        if h >= R:
+            continue
+        b = c * (R + 1) + h
+        if (allowed >> b) & 1 == 0:
+            continue
+        if c == tt_move:
+            score = 1 << 20
+        else:
+            score = (popcount(threats_through(T, p, mine | (1 << b), theirs, b)) << 8) - i
+        j = m
+        while j > 0 and buf[base + 2 * (j - 1) + 1] < score:
+            buf[base + 2 * j] = buf[base + 2 * (j - 1)]
+            buf[base + 2 * j + 1] = buf[base + 2 * (j - 1) + 1]
+            j -= 1
+        buf[base + 2 * j] = c
+        buf[base + 2 * j + 1] = score
+        m += 1
+
+    best = -SCALE * (cells + 2)
+    best_c = -1
+    for j in range(m):
+        c = buf[base + 2 * j]
+        b = c * (R + 1) + hts[c]
+        nm = mine | (1 << b)
+        if has_other != 0 and wins_other(T, o, theirs, nm, b):
+            v = -SCALE * (cells - n)
+        elif n + 1 >= cells:
+            v = 0
+        else:
+            hts[c] += 1
+            v = -negamax(T, tt, cnt, ctrl, buf, theirs, nm, o, hts, n + 1, -beta, -alpha, depth - 1, use_tt)
+            hts[c] -= 1
+            if cnt[1] != 0:
+                return 0
+        if v > best:
+            best = v
+            best_c = c
+            if v > alpha:
+                alpha = v
+                if alpha >= beta:
+                    break
+
+    if use_tt:
+        if best <= alpha0:
+            f = UPPER
+        elif best >= beta:
+            f = LOWER
+        else:
+            f = EXACT
+        tt.key[idx] = key
+        tt.val[idx] = best
+        tt.flag[idx] = f
+        tt.depth[idx] = depth
+        tt.move[idx] = best_c
+    return best
+
+
+@jit
+def threats_through(T, p, mine, theirs, b):
+    """Cells p would win on next, from placements with an own cell at bit b (ordering)."""
+    key = p * T.geo[2] + b
+    occ = mine | theirs
+    out = 0
+    for k in range(T.own_ptr[key], T.own_ptr[key + 1]):
+        i = T.own_idx[k]
+        o = T.own[i]
+        t = T.oth[i]
+        if (o & theirs) != 0 or (theirs & t) != t or (occ & T.emp[i]) != 0:
+            continue
+        need = o & ~mine
+        if need != 0 and (need & (need - 1)) == 0:
+            out |= need
+    return out
