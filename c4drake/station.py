@@ -35,6 +35,8 @@ from .board import NAME, RED, YELLOW, Board
 ROBOT_CAMERA = "robot_camera"
 PERSON_CAMERA = "person_camera"
 RENDERER = "vtk"
+# Vertical fields of view: the robot keeps some margin for a moved board; the person looks closer.
+FOV_Y_DEG = {ROBOT_CAMERA: 45.0, PERSON_CAMERA: 34.0}
 # A held chip's centre sits this far beyond the cup tip, plus half its thickness.
 SUCTION_CLEARANCE = 0.0005
 # The chip's body z axis is its cylinder axis; in the board and the feeder it lies along board x.
@@ -396,19 +398,9 @@ def _camera(builder: DiagramBuilder, scene_graph: Any, name: str, X_WC: RigidTra
     return sensor
 
 
-def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: float = 1e-3,
-                  board_pose: RigidTransform | None = None, spare_chips: bool = False,
-                  render_params: RenderEngineVtkParams | None = None,
-                  camera_size: tuple[int, int] = (640, 480)) -> Station:
-    """Build the scene diagram from ``models/scene.dmd.yaml``.
-
-    with_robot: include Baxter (model `baxter`) and one suction weld per chip.
-    board_pose: world pose of the board base (default: the directives' nominal pose).
-    spare_chips: 21 more chips of each colour, for pictures of arbitrary boards.
-    render_params: VTK renderer settings (lights, background) for the cameras.
-    """
-    builder = DiagramBuilder()
-    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step)
+def _load_scene(plant: MultibodyPlant, with_robot: bool, board_pose: RigidTransform | None,
+                spare_chips: bool) -> ModelInstanceIndex:
+    """Add the directives' models to `plant` (optionally without Baxter) and weld the board."""
     parser = Parser(plant)
     parser.package_map().AddPackageXml(str(models_dir() / "package.xml"))
     directives = LoadModelDirectives(str(models_dir() / "scene.dmd.yaml"))
@@ -430,7 +422,32 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
     board = plant.GetModelInstanceByName("board")
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("board_base", board),
                      board_pose if board_pose is not None else nominal_board)
+    return board
 
+
+def read_board_geometry(board_pose: RigidTransform | None = None) -> BoardGeometry:
+    """The board's geometry from the models alone (no robot, cameras or renderer)."""
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
+    board = _load_scene(plant, False, board_pose, False)
+    plant.Finalize()
+    return _read_geometry(plant, scene_graph, board, plant.GetBodyByName("chip_y_00"))
+
+
+def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: float = 1e-3,
+                  board_pose: RigidTransform | None = None, spare_chips: bool = False,
+                  render_params: RenderEngineVtkParams | None = None,
+                  camera_size: tuple[int, int] = (640, 480)) -> Station:
+    """Build the scene diagram from ``models/scene.dmd.yaml``.
+
+    with_robot: include Baxter (model `baxter`) and one suction weld per chip.
+    board_pose: world pose of the board base (default: the directives' nominal pose).
+    spare_chips: 21 more chips of each colour, for pictures of arbitrary boards.
+    render_params: VTK renderer settings (lights, background) for the cameras.
+    """
+    builder = DiagramBuilder()
+    plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step)
+    board = _load_scene(plant, with_robot, board_pose, spare_chips)
     baxter = plant.GetModelInstanceByName("baxter") if with_robot else None
     suction_body, X_CupTip = None, None
     if baxter is not None:
@@ -475,7 +492,7 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
     width, height = camera_size
     for name in (ROBOT_CAMERA, PERSON_CAMERA):
         X_WC = plant.GetFrameByName(f"{name}_optical").GetFixedPoseInBodyFrame()
-        cameras[name] = _camera(builder, scene_graph, name, X_WC, width, height, math.radians(45))
+        cameras[name] = _camera(builder, scene_graph, name, X_WC, width, height, math.radians(FOV_Y_DEG[name]))
         ports[f"{name}.rgb_image"] = builder.ExportOutput(cameras[name].color_image_output_port(), f"{name}.rgb_image")
         ports[f"{name}.depth_image"] = builder.ExportOutput(cameras[name].depth_image_32F_output_port(),
                                                             f"{name}.depth_image")

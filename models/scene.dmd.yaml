@@ -51,5 +51,5 @@ directives:
     name: person_camera_optical
     X_PF:
       base_frame: world
-      translation: [1.60, 0, 1.00]
-      rotation: !Rpy { deg: [-98.40, 0, 90] }
+      translation: [1.32, 0, 1.02]
+      rotation: !Rpy { deg: [-104.93, 0, 90] }

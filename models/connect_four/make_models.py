@@ -86,7 +86,12 @@ def board_sdf() -> str:
     c = BOARD_CONTACT
     half_gap = SLOT_GAP / 2
     # Base block the board stands on, and the shelf the bottom chips rest on.
-    g += _both("base", (0, 0, SHELF_Z / 2), (0.09, 2 * FACE_HALF_WIDTH + 0.03, SHELF_Z), GREY, contact=c)
+    # The base is no deeper than the board, so it never hides the faces' lower edges;
+    # two feet beyond the faces' ends make it stand.
+    depth = SLOT_GAP + 2 * WALL
+    g += _both("base", (0, 0, SHELF_Z / 2), (depth, 2 * FACE_HALF_WIDTH, SHELF_Z), GREY, contact=c)
+    for side, sy in (("left", -1), ("right", 1)):
+        g += _both(f"foot_{side}", (0, sy * (FACE_HALF_WIDTH + 0.008), 0.01), (0.10, 0.016, 0.02), GREY, contact=c)
     # Front (+x) and back (-x) walls: one solid plate each for contact.
     for side, sx in (("front", 1), ("back", -1)):
         xc = sx * (half_gap + WALL / 2)

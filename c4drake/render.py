@@ -1,0 +1,137 @@
+"""Pictures of boards: the person's or the robot's camera view of any `Board`, no physics.
+
+The robot asks its questions with pictures of hypothetical boards, so one
+`Renderer` builds the scene diagram once and then only poses chips in their
+cells and evaluates a camera port (tens of milliseconds per picture).
+`to_halfblocks` turns a picture into 24-bit-colour terminal text.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from pydrake.geometry import RenderEngineVtkParams
+from pydrake.math import RigidTransform
+from pydrake.systems.framework import Context
+
+from .board import Board
+from .station import PERSON_CAMERA, ROBOT_CAMERA, Station, StationError, build_station
+
+VIEWS = {"person": PERSON_CAMERA, "robot": ROBOT_CAMERA}
+
+
+def _camera_name(view: str) -> str:
+    try:
+        return VIEWS[view]
+    except KeyError:
+        raise StationError(f"unknown view {view!r}; use person or robot") from None
+
+
+def render_state(station: Station, root_context: Context, view: str = "robot") -> np.ndarray:
+    """The (H, W, 3) uint8 RGB picture a station camera sees in a live simulation state."""
+    image = station.diagram.GetOutputPort(f"{_camera_name(view)}.rgb_image").Eval(root_context)
+    return np.array(image.data[:, :, :3], copy=True)
+
+
+class Renderer:
+    """Builds a robot-less scene with spare chips once; `render(board, view)` poses and shoots."""
+
+    def __init__(self, *, with_robot: bool = False, render_params: RenderEngineVtkParams | None = None,
+                 camera_size: tuple[int, int] = (640, 480)) -> None:
+        self.station = build_station(with_robot=with_robot, spare_chips=True, render_params=render_params,
+                                     camera_size=camera_size)
+        self.context = self.station.create_context()
+
+    def camera_pose(self, view: str = "robot") -> RigidTransform:
+        """The camera's current world pose (X_WC; camera z forward, x right, y down)."""
+        sensor = self.station.cameras[_camera_name(view)]
+        return sensor.GetX_PB(sensor.GetMyContextFromRoot(self.context))
+
+    def nominal_camera_pose(self, view: str = "robot") -> RigidTransform:
+        return self.station.cameras[_camera_name(view)].default_X_PB()
+
+    def set_camera_pose(self, view: str, X_WC: RigidTransform | None) -> None:
+        """Move a camera (e.g. jitter for tests); None puts it back at the model's pose."""
+        sensor = self.station.cameras[_camera_name(view)]
+        sensor.SetX_PB(sensor.GetMyMutableContextFromRoot(self.context),
+                       X_WC if X_WC is not None else sensor.default_X_PB())
+
+    def intrinsics(self, view: str = "robot") -> np.ndarray:
+        """3 x 3 camera matrix K of the view's camera."""
+        info = self.station.cameras[_camera_name(view)].default_color_render_camera().core().intrinsics()
+        return np.array(info.intrinsic_matrix())
+
+    def board_box(self, view: str = "person", margin: float = 0.12) -> tuple[int, int, int, int]:
+        """Pixel box (x0, y0, x1, y1) around the board face as the view's camera sees it."""
+        g = self.station.geometry
+        K = self.intrinsics(view)
+        X_CW = self.camera_pose(view).inverse()
+        pts = np.array([K @ (X_CW @ p) for p in g.face_corners_W(view)])
+        uv = pts[:, :2] / pts[:, 2:]
+        lo, hi = uv.min(axis=0), uv.max(axis=0)
+        pad = (hi - lo) * margin
+        w, h = self.station.cameras[_camera_name(view)].default_color_render_camera().core().intrinsics().width(), \
+            self.station.cameras[_camera_name(view)].default_color_render_camera().core().intrinsics().height()
+        x0, y0 = np.maximum(np.floor(lo - pad), 0).astype(int)
+        x1, y1 = np.minimum(np.ceil(hi + pad), [w, h]).astype(int)
+        return int(x0), int(y0), int(x1), int(y1)
+
+    def halfblocks(self, board: Board, view: str = "person", width: int = 48) -> str:
+        """The board's picture cropped to the board, as terminal half-block text."""
+        x0, y0, x1, y1 = self.board_box(view)
+        return to_halfblocks(self.render(board, view)[y0:y1, x0:x1], width)
+
+    def render(self, board: Board, view: str = "person") -> np.ndarray:
+        """(H, W, 3) uint8 RGB picture of `board` from the person's or the robot's camera."""
+        self.station.set_board(self.context, board)
+        return render_state(self.station, self.context, view)
+
+
+def save_png(image_rgb: np.ndarray, path: str | Path) -> None:
+    """Write an RGB picture as PNG (OpenCV wants BGR)."""
+    if not cv2.imwrite(str(path), cv2.cvtColor(image_rgb, cv2.COLOR_RGB2BGR)):
+        raise OSError(f"could not write {path}")
+
+
+def load_png(path: str | Path) -> np.ndarray:
+    """Read a picture file as RGB uint8; a clear error when it is not an image."""
+    bgr = cv2.imread(str(path), cv2.IMREAD_COLOR)
+    if bgr is None:
+        raise OSError(f"{path}: not a readable image")
+    return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
+
+
+def to_halfblocks(image_rgb: np.ndarray, width: int = 64) -> str:
+    """Terminal text: each character '▀' shows two pixels (24-bit ANSI fg top, bg bottom)."""
+    img = np.asarray(image_rgb)
+    if img.ndim != 3 or img.shape[2] < 3 or img.shape[0] < 2:
+        raise ValueError("to_halfblocks needs an (H, W, 3) RGB image")
+    img = np.ascontiguousarray(img[:, :, :3], dtype=np.uint8)
+    h, w = img.shape[:2]
+    width = max(4, int(width))
+    rows = max(1, round(h * width / w / 2))
+    small = cv2.resize(img, (width, 2 * rows), interpolation=cv2.INTER_AREA)
+    lines = []
+    for y in range(0, 2 * rows, 2):
+        parts = []
+        for x in range(width):
+            (r1, g1, b1), (r2, g2, b2) = small[y, x], small[y + 1, x]
+            parts.append(f"\x1b[38;2;{r1};{g1};{b1}m\x1b[48;2;{r2};{g2};{b2}m\u2580")
+        lines.append("".join(parts) + "\x1b[0m")
+    return "\n".join(lines)
+
+
+def board_picture(board: Board, view: str = "person", renderer: Renderer | None = None) -> np.ndarray:
+    """One-off picture (builds a Renderer unless given one; reuse a Renderer for many)."""
+    return (renderer or _shared()).render(board, view)
+
+
+_SHARED: dict[str, Any] = {}
+
+
+def _shared() -> Renderer:
+    if "r" not in _SHARED:
+        _SHARED["r"] = Renderer()
+    return _SHARED["r"]
