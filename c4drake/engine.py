@@ -416,6 +416,7 @@ class Engine:
         otherwise the deepest heuristic search's best move (``exact`` False)."""
         pos = self._position(board, player)
         t0 = self._start(time_limit)
+        self.ctrl[0] = t0 + 0.8 * time_limit
         score = self._solve_exact(pos)
         best = self._exact_best_moves(pos, score) if score is not None else None
         if score is not None and best is not None:
@@ -423,8 +424,8 @@ class Engine:
             return Analysis(value, plies, True, sorted(best), self.cells - pos.n, int(self.cnt[0]),
                             round(time.perf_counter() - t0, 4))
         nodes = int(self.cnt[0])
-        # the exact attempt used the whole limit; a short heuristic look names a move
-        self.ctrl[0] = time.perf_counter() + min(0.2 * time_limit, 1.0)
+        # the exact attempt ran out; the rest of the limit names a move by heuristic search
+        self.ctrl[0] = t0 + time_limit
         self.cnt[1] = 0
         found = self._deepen(pos, self.cells)
         col, v, d, exact = found if found is not None else (pos.legal[0], 0, 0, False)
