@@ -40,7 +40,7 @@ class Renderer:
 
     def __init__(self, *, with_robot: bool = False, render_params: RenderEngineVtkParams | None = None,
                  camera_size: tuple[int, int] = (640, 480)) -> None:
-        self.station = build_station(with_robot=with_robot, spare_chips=True, render_params=render_params,
+        self.station = build_station(with_robot=with_robot, spare_chips=True, occluder=True, render_params=render_params,
                                      camera_size=camera_size)
         self.context = self.station.create_context()
 
@@ -82,6 +82,10 @@ class Renderer:
         """The board's picture cropped to the board, as terminal half-block text."""
         x0, y0, x1, y1 = self.board_box(view)
         return to_halfblocks(self.render(board, view)[y0:y1, x0:x1], width)
+
+    def place_occluder(self, X_W: RigidTransform | None) -> None:
+        """A cardboard box at world pose X_W in the pictures (None removes it)."""
+        self.station.place_occluder(self.context, X_W)
 
     def render(self, board: Board, view: str = "person") -> np.ndarray:
         """(H, W, 3) uint8 RGB picture of `board` from the person's or the robot's camera."""

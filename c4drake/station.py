@@ -43,6 +43,9 @@ SUCTION_CLEARANCE = 0.0005
 R_CHIP_UPRIGHT = RotationMatrix.MakeYRotation(math.pi / 2)
 
 
+OCCLUDER_STORED = RigidTransform([0.0, 0.0, -10.0])
+
+
 class StationError(ValueError):
     """A scene operation that cannot be done (full column, no chip left, no robot)."""
 
@@ -139,6 +142,7 @@ class Station:
     geometry: BoardGeometry
     suction_body: Any = None
     meshcat: Any = None
+    occluder: Any = None
     _held: dict = field(default_factory=dict)
 
     # -- contexts -----------------------------------------------------------
@@ -155,6 +159,19 @@ class Station:
             if chip.constraint_id is not None:
                 self.plant.SetConstraintActiveStatus(pc, chip.constraint_id, False)
             self._place(pc, chip, chip.parking, lock=True)
+        if self.occluder is not None:
+            self.place_occluder(root_context, None)
+
+    def place_occluder(self, root_context: Context, X_W: RigidTransform | None) -> None:
+        """Put the cardboard box at X_W (None: back in storage, far out of sight); locked."""
+        if self.occluder is None:
+            raise StationError("this station was built without occluder=True")
+        pc = self.plant_context(root_context)
+        joint = self.plant.GetJointByName("occluder", self.occluder.model_instance())
+        if joint.is_locked(pc):
+            joint.Unlock(pc)
+        self.plant.SetFreeBodyPose(pc, self.occluder, X_W if X_W is not None else OCCLUDER_STORED)
+        joint.Lock(pc)
 
     def make_simulator(self, context: Context | None = None) -> Simulator:
         """A Simulator on an initialized context (see `create_context`)."""
@@ -292,20 +309,30 @@ class Station:
         return self.cell_of(root, index)
 
     def settle(self, simulator: Simulator, indices: list[int], max_time: float = 3.0,
-               speed: float = 0.003, spin: float = 0.3, step: float = 0.02) -> float:
-        """Advance until the chips `indices` stay at rest for 3 checks; returns simulated seconds."""
+               motion: float = 2e-4, step: float = 0.02) -> float:
+        """Advance until the chips `indices` move less than `motion` (m, and 50x that in rad)
+        in each of 3 successive `step`s; returns the simulated seconds it took.
+
+        Position, not velocity: a resting 5 g chip keeps a contact chatter of a few mm/s
+        that never goes away but moves it by micrometres.
+        """
         root = simulator.get_mutable_context()
         pc = self.plant_context(root)
         t0 = root.get_time()
-        calm = 0
+
+        def poses() -> list[RigidTransform]:
+            return [self.plant.EvalBodyPoseInWorld(pc, self.chips[i].body) for i in indices]
+
+        before, calm = poses(), 0
         while root.get_time() - t0 < max_time:
             simulator.AdvanceTo(root.get_time() + step)
-            still = True
-            for i in indices:
-                V = self.plant.EvalBodySpatialVelocityInWorld(pc, self.chips[i].body)
-                still &= bool(np.linalg.norm(V.translational()) < speed and np.linalg.norm(V.rotational()) < spin)
+            now = poses()
+            still = all(np.linalg.norm(a.translation() - b.translation()) < motion
+                        and a.rotation().inverse().multiply(b.rotation()).ToAngleAxis().angle() < 50 * motion
+                        for a, b in zip(before, now))
+            before = now
             calm = calm + 1 if still else 0
-            if calm >= 3 and root.get_time() - t0 > 0.1:
+            if calm >= 3:
                 break
         return root.get_time() - t0
 
@@ -418,11 +445,18 @@ def _load_scene(plant: MultibodyPlant, with_robot: bool, board_pose: RigidTransf
     directives.directives = kept
     ProcessModelDirectives(directives, plant, parser)
     if spare_chips:
-        parser.AddModels(str(models_dir() / "connect_four" / "spare_chips.sdf"))
+        parser_add(plant, "spare_chips.sdf")
     board = plant.GetModelInstanceByName("board")
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("board_base", board),
                      board_pose if board_pose is not None else nominal_board)
     return board
+
+
+def parser_add(plant: MultibodyPlant, sdf_name: str) -> ModelInstanceIndex:
+    """Add one model file of models/connect_four/ to the plant."""
+    parser = Parser(plant)
+    parser.package_map().AddPackageXml(str(models_dir() / "package.xml"))
+    return parser.AddModels(str(models_dir() / "connect_four" / sdf_name))[0]
 
 
 def read_board_geometry(board_pose: RigidTransform | None = None) -> BoardGeometry:
@@ -435,7 +469,7 @@ def read_board_geometry(board_pose: RigidTransform | None = None) -> BoardGeomet
 
 
 def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: float = 1e-3,
-                  board_pose: RigidTransform | None = None, spare_chips: bool = False,
+                  board_pose: RigidTransform | None = None, spare_chips: bool = False, occluder: bool = False,
                   render_params: RenderEngineVtkParams | None = None,
                   camera_size: tuple[int, int] = (640, 480)) -> Station:
     """Build the scene diagram from ``models/scene.dmd.yaml``.
@@ -443,11 +477,16 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
     with_robot: include Baxter (model `baxter`) and one suction weld per chip.
     board_pose: world pose of the board base (default: the directives' nominal pose).
     spare_chips: 21 more chips of each colour, for pictures of arbitrary boards.
+    occluder: a free cardboard box (visual only, model `occluder`), stored out of sight;
+    `Station.place_occluder` puts it in front of a camera.
     render_params: VTK renderer settings (lights, background) for the cameras.
     """
     builder = DiagramBuilder()
     plant, scene_graph = AddMultibodyPlantSceneGraph(builder, time_step)
     board = _load_scene(plant, with_robot, board_pose, spare_chips)
+    box = None
+    if occluder:
+        box = plant.GetBodyByName("occluder", parser_add(plant, "occluder.sdf"))
     baxter = plant.GetModelInstanceByName("baxter") if with_robot else None
     suction_body, X_CupTip = None, None
     if baxter is not None:
@@ -483,6 +522,8 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
              for i, (p, body) in enumerate(bodies)]
     for chip in chips:
         plant.SetDefaultFloatingBaseBodyPose(chip.body, chip.parking)
+    if box is not None:
+        plant.SetDefaultFloatingBaseBodyPose(box, OCCLUDER_STORED)
     geometry = _read_geometry(plant, scene_graph, board, bodies[0][1])
 
     params = render_params or RenderEngineVtkParams(default_clear_color=[0.93, 0.93, 0.92])
@@ -510,4 +551,4 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
     diagram.set_name("c4drake_station")
     return Station(diagram=diagram, plant=plant, scene_graph=scene_graph, baxter=baxter, board=board,
                    chips=chips, ports=ports, cameras=cameras, geometry=geometry,
-                   suction_body=suction_body, meshcat=meshcat)
+                   suction_body=suction_body, meshcat=meshcat, occluder=box)

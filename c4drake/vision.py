@@ -62,9 +62,9 @@ def default_geometry():
 
 def _hsv_classes(hsv: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     h, s, v = hsv[..., 0], hsv[..., 1], hsv[..., 2]
-    yellow = (h >= YELLOW_H[0]) & (h <= YELLOW_H[1]) & (s >= 110) & (v >= 70)
-    red = ((h <= RED_H_LOW) | (h >= RED_H_HIGH)) & (s >= 120) & (v >= 50)
-    blue = (h >= BLUE_H[0]) & (h <= BLUE_H[1]) & (s >= 100) & (v >= 35)
+    yellow = (h >= YELLOW_H[0]) & (h <= YELLOW_H[1]) & (s >= 110) & (v >= 50)
+    red = ((h <= RED_H_LOW) | (h >= RED_H_HIGH)) & (s >= 120) & (v >= 35)
+    blue = (h >= BLUE_H[0]) & (h <= BLUE_H[1]) & (s >= 100) & (v >= 25)
     return yellow, red, blue
 
 
@@ -199,7 +199,7 @@ def read_board(image_rgb: np.ndarray, rows: int = 6, columns: int = 7, view: str
         for c in range(columns):
             y, z = cell_yz[r, c]
             u, v = (y - y0) * MM, (z_top - z) * MM
-            fy, fr = frac(yellow, u, v, half), frac(red, u, v, half)
+            fy, fr, fb = frac(yellow, u, v, half), frac(red, u, v, half), frac(blue, u, v, half)
             du, dv = g.column_pitch * MM / 2, g.row_pitch * MM / 2
             framed = min(frac(blue, u - du, v, bar), frac(blue, u + du, v, bar),
                          frac(blue, u, v - dv, bar), frac(blue, u, v + dv, bar))
@@ -211,7 +211,9 @@ def read_board(image_rgb: np.ndarray, rows: int = 6, columns: int = 7, view: str
                 guess[r, c], k = EMPTY, 1.0 - (fy + fr)
             else:
                 guess[r, c], k = (YELLOW if fy > fr else RED), 0.5 * max(fy, fr)
-            conf[r, c] = min(k, framed / 0.7, 1.0)
+            # A window shows a chip or what lies beyond the board, never the face's blue:
+            # blue there means the outline found is not the whole face.
+            conf[r, c] = min(k, framed / 0.7, 1.0, 2.0 * (1.0 - fb))
             if conf[r, c] < 0.6:
                 unclear.append((r, c))
     if unclear:

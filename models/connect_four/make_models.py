@@ -242,10 +242,16 @@ def feeder_sdf() -> str:
     return _model("feeder", "cradle", g, frames, mass=1.0)
 
 
+def occluder_sdf() -> str:
+    """A cardboard box (visual only) that tests and pictures put in front of a camera."""
+    g = [_box("visual", "box", (0, 0, 0), (0.10, 0.17, 0.26), (0.62, 0.46, 0.30, 1.0))]
+    return _model("occluder", "occluder", g, [], mass=0.5)
+
+
 def main() -> None:
     for name, text in (("board.sdf", board_sdf()), ("chips.sdf", chips_sdf()),
                        ("spare_chips.sdf", chips_sdf("spare_chips", CHIPS_PER_COLOUR)),
-                       ("table.sdf", table_sdf()), ("feeder.sdf", feeder_sdf())):
+                       ("table.sdf", table_sdf()), ("occluder.sdf", occluder_sdf()), ("feeder.sdf", feeder_sdf())):
         (HERE / name).write_text(text)
         print(f"wrote {HERE / name}")
 
