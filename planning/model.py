@@ -19,7 +19,7 @@ from pydrake.geometry import (
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
-from pydrake.multibody.tree import ModelInstanceIndex, SpatialInertia
+from pydrake.multibody.tree import ModelInstanceIndex, MultibodyForces, SpatialInertia
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
@@ -103,6 +103,9 @@ class PlanningModel:
         self.plant, self.scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
         plant = self.plant
         self.baxter = add_baxter(plant, frames.X_W_base)
+        # The station runs the robot without gravity (its PD actuators track
+        # better); feedforward torques from this plant must match that.
+        plant.set_gravity_enabled(self.baxter, False)
         self.tip = plant.GetFrameByName(TIP_FRAME, self.baxter)
         self.obstacle_ids: dict[str, list] = {"board": [], "table": [], "feeder": []}
         obstacles = plant.AddModelInstance("obstacles")
@@ -125,6 +128,7 @@ class PlanningModel:
             self._all_geometry_set(), Role.kProximity)) - {g for ids in self.obstacle_ids.values() for g in ids}
 
         self.right_index = np.array([self._q_index(j) for j in RIGHT_ARM])
+        self.right_v_index = np.array([plant.GetJointByName(j, self.baxter).velocity_start() for j in RIGHT_ARM])
         self.fixed_index = np.array([self._q_index(j) for j in LEFT_ARM + HEAD])
         self.q_fixed = np.concatenate([LEFT_PARKED, HEAD_PAN])
         self.lower = plant.GetPositionLowerLimits()[self.right_index]
@@ -152,6 +156,17 @@ class PlanningModel:
     def tip_pose(self, q_right: np.ndarray) -> RigidTransform:
         self.set_right(q_right)
         return self.tip.CalcPoseInWorld(self.plant_context)
+
+    def inverse_dynamics(self, q_right: np.ndarray, v_right: np.ndarray, a_right: np.ndarray) -> np.ndarray:
+        """Right-arm joint torques that produce acceleration `a_right` (no gravity, as in the station)."""
+        self.set_right(q_right)
+        v = np.zeros(self.plant.num_velocities())
+        a = np.zeros(self.plant.num_velocities())
+        v[self.right_v_index] = v_right
+        a[self.right_v_index] = a_right
+        self.plant.SetVelocities(self.plant_context, v)
+        tau = self.plant.CalcInverseDynamics(self.plant_context, a, MultibodyForces(self.plant))
+        return tau[self.right_v_index]
 
     def clearances(self, q_right: np.ndarray, max_distance: float = 0.2) -> dict[str, float]:
         """Smallest signed distance from the robot (with the phantom chip) to each

@@ -1,11 +1,10 @@
 """Joint trajectories for one column move, and their checks before they run.
 
-A move is a chain of rest-to-rest cubic segments (Drake's
-`PiecewisePolynomial.CubicHermite` with zero knot velocities) through the IK
-waypoints: the arm stops exactly at the pick and the release, which is what
-makes the release accurate, and each segment's duration is the shortest that
-keeps every joint under a fraction of its velocity limit and under an
-acceleration bound the PD actuators track well. The whole trajectory is then
+A move is a chain of rest-to-rest straight joint-space segments through the
+IK waypoints, each time-optimal under Baxter's joint velocity limits (a
+fraction of them) and an acceleration bound the PD actuators track well, held
+in one Drake `PiecewisePolynomial.CubicHermite`. The arm stops exactly at the
+pick and the release, which is what makes the release accurate. The whole trajectory is then
 sampled and every sample's distance to the board, table and feeder is asked
 from SceneGraph.
 """
@@ -19,8 +18,8 @@ from pydrake.trajectories import PiecewisePolynomial
 from planning.ik import ColumnPoses
 from planning.model import PlanningModel
 
-VELOCITY_FRACTION = 0.8     # of each joint's published velocity limit
-ACCELERATION_LIMIT = 6.0    # rad/s^2, every joint
+VELOCITY_FRACTION = 0.9     # of each joint's published velocity limit
+ACCELERATION_LIMIT = 8.0    # rad/s^2, every joint
 MIN_SEGMENT_S = 0.12
 DWELL_S = 0.04              # rest at pick and release so the suction acts on a still arm
 SAMPLE_S = 0.01
@@ -48,12 +47,32 @@ class MovePlan:
         return self.trajectory.end_time()
 
 
-def segment_duration(q0: np.ndarray, q1: np.ndarray, velocity_limits: np.ndarray) -> float:
-    """Shortest rest-to-rest cubic time: peak speed 1.5 dq/T, peak acceleration 6 dq/T^2."""
-    dq = np.abs(np.asarray(q1) - np.asarray(q0))
-    t_vel = np.max(1.5 * dq / (VELOCITY_FRACTION * velocity_limits))
-    t_acc = np.max(np.sqrt(6 * dq / ACCELERATION_LIMIT))
-    return float(max(MIN_SEGMENT_S, t_vel, t_acc))
+def segment_knots(q0: np.ndarray, q1: np.ndarray, velocity_limits: np.ndarray) -> list[tuple[float, np.ndarray, np.ndarray]]:
+    """Rest-to-rest straight joint-space segment, time-optimal under per-joint
+    velocity limits and a common acceleration bound: a trapezoidal (or
+    triangular) speed profile, returned as (time, q, qdot) knots from 0.
+
+    Between these knots the motion is a quadratic or linear in time, which a
+    cubic Hermite reproduces exactly, so the knots feed
+    `PiecewisePolynomial.CubicHermite` without approximation."""
+    dq = np.asarray(q1, dtype=float) - np.asarray(q0, dtype=float)
+    span = np.abs(dq)
+    if np.max(span) < 1e-9:
+        return [(0.0, q0, 0 * dq), (MIN_SEGMENT_S, q1, 0 * dq)]
+    moving = span > 1e-9
+    sv = float(np.min(VELOCITY_FRACTION * velocity_limits[moving] / span[moving]))   # path speed limit
+    sa = float(np.min(ACCELERATION_LIMIT / span[moving]))                             # path acceleration limit
+    if sv * sv / sa >= 1.0:   # never reaches cruise speed
+        ta = float(np.sqrt(1.0 / sa))
+        t_end = max(2 * ta, MIN_SEGMENT_S)
+        ta = t_end / 2
+        peak = 2.0 / t_end
+        return [(0.0, q0, 0 * dq), (ta, q0 + 0.5 * dq, peak * dq), (t_end, q1, 0 * dq)]
+    ta = sv / sa
+    t_end = max(1.0 / sv + ta, MIN_SEGMENT_S)
+    s_a = 0.5 * sa * ta * ta
+    return [(0.0, q0, 0 * dq), (ta, q0 + s_a * dq, sv * dq), (t_end - ta, q1 - s_a * dq, sv * dq),
+            (t_end, q1, 0 * dq)]
 
 
 def move_waypoints(poses: ColumnPoses) -> list[Waypoint]:
@@ -73,18 +92,23 @@ def move_waypoints(poses: ColumnPoses) -> list[Waypoint]:
 def plan_move(model: PlanningModel, poses: ColumnPoses) -> MovePlan:
     """Times the waypoints into one trajectory and checks it (see `check_move`)."""
     points = move_waypoints(poses)
-    times = [0.0]
+    t = 0.0
+    knots: list[tuple[float, np.ndarray, np.ndarray]] = [(0.0, points[0].q, np.zeros(len(points[0].q)))]
     segments = []
+    arrival: dict[str, float] = {}
     for a, b in zip(points, points[1:]):
-        dwell = a.name + "_dwell" == b.name
-        dt = DWELL_S if dwell else segment_duration(a.q, b.q, model.velocity_limits)
-        segments.append((f"{a.name}->{b.name}", times[-1], times[-1] + dt, a.contact or b.contact))
-        times.append(times[-1] + dt)
-    samples = np.column_stack([p.q for p in points])
-    traj = PiecewisePolynomial.CubicHermite(np.array(times), samples, np.zeros_like(samples))
-    names = [p.name for p in points]
-    plan = MovePlan(poses.column, traj, grasp_time=times[names.index("pick_dwell")],
-                    release_time=times[names.index("release_dwell")], segments=segments)
+        if a.name + "_dwell" == b.name:
+            seg = [(0.0, a.q, 0 * a.q), (DWELL_S, b.q, 0 * b.q)]
+        else:
+            seg = segment_knots(a.q, b.q, model.velocity_limits)
+        knots += [(t + dt, q, v) for dt, q, v in seg[1:]]
+        segments.append((f"{a.name}->{b.name}", t, t + seg[-1][0], a.contact or b.contact))
+        t += seg[-1][0]
+        arrival.setdefault(b.name, t)
+    traj = PiecewisePolynomial.CubicHermite(np.array([k[0] for k in knots]), np.column_stack([k[1] for k in knots]),
+                                            np.column_stack([k[2] for k in knots]))
+    plan = MovePlan(poses.column, traj, grasp_time=arrival["pick_dwell"], release_time=arrival["release_dwell"],
+                    segments=segments)
     plan.report = check_move(model, plan)
     return plan
 

@@ -1,0 +1,43 @@
+"""Column moves, planned once per column and kept: IK poses, the timed
+trajectory and its pre-run check (limits, speeds, sampled clearance)."""
+from __future__ import annotations
+
+import numpy as np
+
+from planning.ik import PoseCache
+from planning.model import PlanningModel, SceneFrames
+from planning.trajectory import MovePlan, plan_move
+
+
+class PlanningError(RuntimeError):
+    """A move failed its check before running (collision, limits)."""
+
+
+class ColumnPlanner:
+    """Plans for one scene (board at one pose); plans are cached and deterministic."""
+
+    def __init__(self, frames: SceneFrames):
+        self.frames = frames
+        self.model = PlanningModel(frames)
+        self.poses = PoseCache(self.model)
+        self._plans: dict[int, MovePlan] = {}
+
+    @property
+    def home(self) -> np.ndarray:
+        return self.poses.home
+
+    def plan(self, column: int) -> MovePlan:
+        """The checked move for `column`; raises PlanningError if it is not safe to run."""
+        if column not in self._plans:
+            plan = plan_move(self.model, self.poses.column(column))
+            if not (plan.report["limits_ok"] and plan.report["collision_free"]):
+                raise PlanningError(f"column {column}: the planned move fails its check {plan.report}")
+            self._plans[column] = plan
+        return self._plans[column]
+
+    def slot_line_distance(self, column: int, p_W: np.ndarray) -> float:
+        """Horizontal distance of a point from the vertical centre line of slot `column`
+        (in the slot frame: the x, y offsets)."""
+        X = self.frames.slot_poses[column]
+        p = X.inverse() @ np.asarray(p_W)
+        return float(np.hypot(p[0], p[1]))
