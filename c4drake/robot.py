@@ -1,0 +1,174 @@
+"""The robot's body as the dialogue and the game runner use it: one Drake
+station simulation with the arm, the cameras and vision behind five methods.
+
+The robot knows the board only through its camera: at start-up it locates the
+board (unless `known_board`), plans its column moves to the slots it measured,
+and after every move of its own it reads the board and compares it with the
+move it meant to make. A chip that misses the board is tidied away and the
+move retried once; any other mismatch is reported with what the camera saw,
+never silently accepted.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.geometry import Meshcat
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import LoadModelDirectives
+
+from c4drake.board import NAME, Board
+from c4drake.render import board_picture, render_state
+from c4drake.rules import RuleSet
+from c4drake.station import ColumnFullError, StationError, build_station, models_dir
+from c4drake.vision import VisionResult, read_board
+from planning.execute import ArmDriver, Execution
+from planning.localise import BoardFix, locate
+from planning.planner import ColumnPlanner
+from planning.scene_frames import board_body_pose, frames_from_plant
+
+RETRIES = 1     # extra attempts when a chip misses the board entirely
+
+
+@dataclass
+class MoveReport:
+    """How a robot move went, as the robot itself can tell (camera + arm).
+
+    landed_column: where the camera saw the new chip (None when it saw none or
+    could not read the board). execution: the arm's own measurements (release
+    error, the plant's cell of the chip) for checks and benchmarks.
+    """
+    ok: bool
+    landed_column: int | None
+    seen_board: Board | None
+    message: str
+    wall_s: float
+    attempts: int = 1
+    executions: list[Execution] = field(default_factory=list)
+
+
+def nominal_board_pose() -> RigidTransform:
+    """Where the scene model puts the board (what the robot believes before looking)."""
+    for d in LoadModelDirectives(str(models_dir() / "scene.dmd.yaml")).directives:
+        if d.add_weld and d.add_weld.child == "board::board_base":
+            return d.add_weld.X_PC.GetDeterministicValue()
+    raise StationError("models/scene.dmd.yaml has no weld for board::board_base")
+
+
+class Robot:
+    """Baxter in the Drake scene, with camera-checked moves (see the module docstring)."""
+
+    def __init__(self, rules: RuleSet | None = None, meshcat: bool = False, known_board: bool = False,
+                 board_pose: RigidTransform | None = None):
+        self.rules = rules
+        self.meshcat = Meshcat() if meshcat else None
+        self.station = build_station(meshcat=self.meshcat, board_pose=board_pose)
+        self.context = self.station.create_context()
+        self.simulator = self.station.make_simulator(self.context)
+        plant_context = self.station.plant_context(self.context)
+        self._frames = frames_from_plant(self.station.plant, self.station.scene_graph, plant_context)
+        self._X_WB_plant = board_body_pose(self.station.plant, plant_context)
+        self.board = Board(self.station.geometry.rows, self.station.geometry.columns)
+        self.fix: BoardFix | None = None
+        self.planner = ColumnPlanner(self._frames)
+        self.driver = ArmDriver(self.station, self.simulator, self.planner.model)
+        self.driver.place(self.planner.home)
+        if not known_board:
+            self.relocate()
+        if self.meshcat is not None:
+            self.simulator.set_target_realtime_rate(1.0)
+
+    # -- board localisation ------------------------------------------------
+    def relocate(self) -> BoardFix:
+        """Look for the board with the camera and re-plan every column to the slots seen.
+
+        Only the scene model's nominal pose is used as the prior (height, tilt);
+        the station's true board pose is never read."""
+        self.fix = locate(self.station, self.context, nominal_board_pose())
+        self.planner = ColumnPlanner(self._frames.with_board_pose(self.fix.X_WB, self._X_WB_plant))
+        self.driver = ArmDriver(self.station, self.simulator, self.planner.model)
+        self.driver.place(self.planner.home)
+        return self.fix
+
+    @property
+    def meshcat_url(self) -> str | None:
+        return self.meshcat.web_url() if self.meshcat is not None else None
+
+    # -- the body protocol ---------------------------------------------------
+    def person_drop(self, column: int, colour: int) -> tuple[int, int] | None:
+        """The person drops a chip: it falls through slot `column` and settles (simulated)."""
+        if not self.board.can_drop(column):
+            raise ColumnFullError(f"column {column} is full or not on the board")
+        cell = self.station.drop_chip(self.simulator, column, colour)
+        if cell is not None:
+            self.board.drop(cell[1], colour)
+        return cell
+
+    def look(self) -> VisionResult:
+        """Read the board from the robot camera's current picture."""
+        image = render_state(self.station, self.context, "robot")
+        return read_board(image, self.board.rows, self.board.columns, "robot", self.station.geometry)
+
+    def robot_move(self, column: int, colour: int) -> MoveReport:
+        """Pick a chip of `colour` from the feeder, drop it into `column`, check by camera."""
+        t0 = time.perf_counter()
+        if not self.board.can_drop(column):
+            return MoveReport(False, None, None, f"column {column} is full or not on the board",
+                              time.perf_counter() - t0)
+        plan = self.planner.plan(column)
+        expected = self.board.copy()
+        expected.drop(column, colour)
+        executions: list[Execution] = []
+        for attempt in range(1, RETRIES + 2):
+            chip = self.station.present_chip(self.context, colour)
+            executions.append(self.driver.run(plan, chip, lambda p: self.planner.slot_line_distance(column, p)))
+            seen = self.look()
+            if seen.board is not None and seen.board == expected:
+                self.board = expected
+                return MoveReport(True, column, seen.board, "", time.perf_counter() - t0, attempt, executions)
+            if seen.board is None:
+                return MoveReport(False, None, None,
+                                  f"I dropped my chip toward column {column} but cannot read the board: {seen.reason}",
+                                  time.perf_counter() - t0, attempt, executions)
+            landed = self._new_chip_column(seen.board, colour)
+            if landed is not None:
+                self.board.drop(landed, colour)
+                ok = seen.board == self.board
+                return MoveReport(False, landed, seen.board,
+                                  f"I aimed at column {column} but my chip landed in column {landed}"
+                                  + ("" if ok else "; the board also differs elsewhere from what I expected"),
+                                  time.perf_counter() - t0, attempt, executions)
+            if seen.board != self.board:
+                return MoveReport(False, None, seen.board,
+                                  f"after my move to column {column} the board is not what I expected:\n"
+                                  + "\n".join(seen.board.to_text()), time.perf_counter() - t0, attempt, executions)
+            # The chip is not on the board at all: tidy it away (the person's help) and retry.
+            self.station.park(self.context, chip)
+        return MoveReport(False, None, self.board.copy(),
+                          f"my {NAME[colour]} chip missed column {column} {RETRIES + 1} times; please drop it for me",
+                          time.perf_counter() - t0, RETRIES + 1, executions)
+
+    def _new_chip_column(self, seen: Board, colour: int) -> int | None:
+        """The column where `seen` has exactly one more chip of `colour` than the logical board."""
+        for c in range(seen.columns):
+            trial = self.board.copy()
+            if trial.can_drop(c):
+                trial.drop(c, colour)
+                if trial == seen:
+                    return c
+        return None
+
+    def clear_board(self) -> None:
+        """Every chip back to storage, suction off; the logical board empties."""
+        self.station.release(self.context)
+        for chip in self.station.chips:
+            if not self.station.is_parked(self.context, chip.index):
+                self.station.park(self.context, chip.index)
+        self.board = Board(self.board.rows, self.board.columns)
+
+    def person_picture(self, board: Board | None = None) -> np.ndarray:
+        """What the person sees: the live board (None) or a picture of any `board`."""
+        if board is None:
+            return render_state(self.station, self.context, "person")
+        return board_picture(board, "person")
