@@ -39,9 +39,9 @@ class Renderer:
     """Builds a robot-less scene with spare chips once; `render(board, view)` poses and shoots."""
 
     def __init__(self, *, with_robot: bool = False, render_params: RenderEngineVtkParams | None = None,
-                 camera_size: tuple[int, int] = (640, 480)) -> None:
-        self.station = build_station(with_robot=with_robot, spare_chips=True, occluder=True, render_params=render_params,
-                                     camera_size=camera_size)
+                 camera_size: tuple[int, int] = (640, 480), board_pose: RigidTransform | None = None) -> None:
+        self.station = build_station(with_robot=with_robot, spare_chips=True, occluder=True,
+                                     render_params=render_params, camera_size=camera_size, board_pose=board_pose)
         self.context = self.station.create_context()
 
     def camera_pose(self, view: str = "robot") -> RigidTransform:

@@ -29,6 +29,7 @@ RIM_MARGIN = 0.004                     # rim above a full column's top chip
 WINDOW = 0.026                         # square window in each face, per cell
 FACE_HALF_WIDTH = COLUMNS * COLUMN_PITCH / 2 + 0.015
 FACE_BOTTOM = 0.008
+FOOT_H = 0.006
 CHAMFER_LEN, CHAMFER_T, CHAMFER_DEG = 0.014, 0.003, 40.0
 
 # Contact: 5 g chips sink with the default penetration allowance (DRAKE-NOTES).
@@ -86,12 +87,13 @@ def board_sdf() -> str:
     c = BOARD_CONTACT
     half_gap = SLOT_GAP / 2
     # Base block the board stands on, and the shelf the bottom chips rest on.
-    # The base is no deeper than the board, so it never hides the faces' lower edges;
-    # two feet beyond the faces' ends make it stand.
-    depth = SLOT_GAP + 2 * WALL
+    # The base is no deeper than the board and the feet (beyond the faces' ends) are lower
+    # than the faces' bottom edge, so from above neither hides a face's outline.
+    depth = SLOT_GAP + 2 * WALL - 0.002   # a hair inside the faces: no z-fighting with their blue
     g += _both("base", (0, 0, SHELF_Z / 2), (depth, 2 * FACE_HALF_WIDTH, SHELF_Z), GREY, contact=c)
     for side, sy in (("left", -1), ("right", 1)):
-        g += _both(f"foot_{side}", (0, sy * (FACE_HALF_WIDTH + 0.008), 0.01), (0.10, 0.016, 0.02), GREY, contact=c)
+        g += _both(f"foot_{side}", (0, sy * (FACE_HALF_WIDTH + 0.008), FOOT_H / 2), (0.12, 0.016, FOOT_H), GREY,
+                   contact=c)
     # Front (+x) and back (-x) walls: one solid plate each for contact.
     for side, sx in (("front", 1), ("back", -1)):
         xc = sx * (half_gap + WALL / 2)
