@@ -17,6 +17,7 @@ COMMANDS: list[tuple[str, str]] = [
     ("c4drake.cli_engine", "add_parser"),
     ("c4drake.cli_dialogue", "add_parser"),
     ("c4drake.cli_scene", "add_parser"),
+    ("c4drake.cli_check", "add_parser"),
 ]
 
 
