@@ -228,17 +228,71 @@ def board_to_branch(board: Board, pad: bool = False) -> Branch:
         raise GameTreeError(f"no alternating game gives this board: yellow has {ny} chips and red {nr} "
                             f"(yellow moves first, so it must have as many as red or one more)")
     total = ny + nr
+    if not pad and total and not any(st and st[0] == YELLOW for st in stacks):
+        raise GameTreeError("no alternating game from yellow gives this board: yellow moves first, "
+                            "but no column has a yellow chip at the bottom")
+    order: list[int | None] | None = None if pad else _earliest_deadline_order(stacks, total)
+    if order is None:
+        order = _search_order(stacks, total, pad)
+    if order is None:
+        raise GameTreeError("no alternating game from yellow gives this board: the chips' order in the columns "
+                            "cannot alternate (e.g. a red chip under yellow's only chips)")
+    steps = [Step(YELLOW if i % 2 == 0 else RED, a) for i, a in enumerate(order)]
+    return Branch(tuple(steps), rows, cols, True)
+
+
+def _earliest_deadline_order(stacks: list[list[int]], total: int) -> list[int | None] | None:
+    """Greedy schedule: each turn, the chip of the mover's colour whose column is most pressed.
+
+    A chip's deadline is the last turn of its colour that still leaves room for
+    the chips above it; taking the earliest deadline first finds an order
+    whenever the column stacks allow one in the cases that matter here, and the
+    exhaustive search below backs it up.
+    """
+    deadlines = []
+    for stack in stacks:
+        d = [0] * len(stack)
+        nxt = total
+        for i in range(len(stack) - 1, -1, -1):
+            want = 0 if stack[i] == YELLOW else 1
+            t = nxt - 1
+            if t % 2 != want:
+                t -= 1
+            if t < 0:
+                return None
+            d[i] = nxt = t
+        deadlines.append(d)
+    pos = [0] * len(stacks)
+    order: list[int | None] = []
+    for t in range(total):
+        player = YELLOW if t % 2 == 0 else RED
+        best, best_d = -1, total + 1
+        for c, stack in enumerate(stacks):
+            if pos[c] < len(stack) and stack[pos[c]] == player and deadlines[c][pos[c]] < best_d:
+                best, best_d = c, deadlines[c][pos[c]]
+        if best < 0 or best_d < t:
+            return None
+        order.append(best)
+        pos[best] += 1
+    return order
+
+
+def _search_order(stacks: list[list[int]], total: int, pad: bool, limit: int = 400) -> list[int | None] | None:
+    """Depth-first search for an alternating order (unknown steps allowed with ``pad``)."""
+    cols = len(stacks)
     dead: set[tuple[tuple[int, ...], int]] = set()
     order: list[int | None] = []
+    budget = [limit]
 
     def search(pos: list[int], placed: int, pads: int) -> bool:
         if placed == total:
             return True
         key = (tuple(pos), pads)
-        if key in dead:
+        if key in dead or budget[0] <= 0:
             return False
+        budget[0] -= 1
         player = YELLOW if (placed + pads) % 2 == 0 else RED
-        for c in range(cols):
+        for c in sorted(range(cols), key=lambda c: pos[c] - len(stacks[c])):
             if pos[c] < len(stacks[c]) and stacks[c][pos[c]] == player:
                 pos[c] += 1
                 order.append(c)
@@ -254,11 +308,7 @@ def board_to_branch(board: Board, pad: bool = False) -> Branch:
         dead.add(key)
         return False
 
-    if not search([0] * cols, 0, 0):
-        raise GameTreeError("no alternating game from yellow gives this board: the chips' order in the columns "
-                            "cannot alternate (e.g. a red chip under yellow's only chips)")
-    steps = [Step(YELLOW if i % 2 == 0 else RED, a) for i, a in enumerate(order)]
-    return Branch(tuple(steps), rows, cols, True)
+    return order if search([0] * cols, 0, 0) else None
 
 
 def is_legal_position(board: Board) -> bool:

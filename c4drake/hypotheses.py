@@ -1,0 +1,199 @@
+"""The version space of win-condition hypotheses for one demonstration.
+
+A hypothesis says which demonstrated cells matter and what each needs, where
+the pattern may be placed, and who wins by it. It is split in two factors so
+that it can be kept exactly and evaluated fast:
+
+* **H1** (explicit): ``S`` -- a bitmask over the demonstrated chips (yellow
+  chips = ``own`` cells, red chips = ``other`` cells), with at least one own
+  cell; ``T`` -- the translation class (only where shown, along its row, along
+  its column, anywhere); ``W`` -- winners (yellow only, or both). All
+  ``2^n x 4 x 2`` hypotheses are held in numpy arrays of mismatch counts (how
+  many answers each contradicts), so a noisy answer can be outvoted later.
+* **E** (group testing): which empty cells near the demonstrated chips must
+  stay empty. Only questions whose answer is a clean group test for every
+  remaining H1 hypothesis touch this factor (see ``ConditionLearner``).
+
+A board is evaluated under every H1 hypothesis at once: for every offset
+``t`` the set ``M_t`` of demonstrated cells whose shifted cell holds what they
+need is a bitmask, and ``S`` matches at ``t`` iff ``S & ~M_t == 0``.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .board import Board, other
+
+SHOWN, ROW, COLUMN, ANY = 0, 1, 2, 3
+T_NAMES = ("only where shown", "along its row", "along its column", "anywhere")
+YELLOW_ONLY, BOTH = 0, 1
+PRIOR_YELLOW, PRIOR_RED = 0.9, 0.05
+PRIOR_T = (0.067, 0.067, 0.067, 0.8)
+PRIOR_W = (0.15, 0.85)
+PRIOR_EMPTY = 0.03
+# generality order: higher = more boards are wins
+T_GENERALITY = (0, 1, 1, 2)
+
+Cell = tuple[int, int]
+
+
+@dataclass
+class Evaluation:
+    """Answers of every H1 hypothesis about one board: ``yes[T, W, S]``.
+
+    ``low``: with only the required empty cells; ``high``: with every empty
+    cell not yet ruled out. They agree exactly when the answer does not depend
+    on the unresolved empty cells.
+    """
+
+    low: np.ndarray
+    high: np.ndarray
+    spurious: np.ndarray  # [T, S]: matches somewhere other than where shown (low reading)
+
+
+class VersionSpace:
+    """Explicit H1 factor: mismatch counts over (T, W, S)."""
+
+    def __init__(self, yellow: list[Cell], red: list[Cell], rows: int, columns: int,
+                 fix_yellow: bool = False, fix_red: bool = False, fix_shown: bool = False,
+                 fix_colour: bool = False) -> None:
+        self.yellow, self.red = list(yellow), list(red)
+        self.cells = self.yellow + self.red
+        self.n = len(self.cells)
+        if self.n > 18:
+            raise ValueError(f"the demonstration has {self.n} chips; I can learn from at most 18")
+        self.rows, self.columns = rows, columns
+        self.ny = len(self.yellow)
+        self.ymask = (1 << self.ny) - 1
+        self.full = (1 << self.n) - 1
+        self.S = np.arange(1 << self.n, dtype=np.int64)
+        allowed = np.zeros((4, 2, 1 << self.n), dtype=bool)
+        ok = (self.S & self.ymask) != 0
+        if fix_yellow:
+            ok &= (self.S & self.ymask) == self.ymask
+        if fix_red:
+            ok &= (self.S & ~self.ymask & self.full) == (self.full & ~self.ymask)
+        allowed[:, :, :] = ok
+        if fix_shown:
+            allowed[1:] = False
+        if fix_colour:
+            allowed[:, BOTH] = False
+        self.allowed = allowed
+        self.miss = np.zeros(allowed.shape, dtype=np.int16)
+        self.popcount = np.array([bin(int(s)).count("1") for s in self.S], dtype=np.int16)
+        # prior plausibility, used only to choose questions (never to decide):
+        # demonstrated yellow chips usually matter, red ones are usually supports,
+        # patterns usually go anywhere and both colours usually win by them
+        ny_in = self.popcount[self.S & self.ymask]
+        nr_in = self.popcount[self.S & ~self.ymask & self.full]
+        nr = self.n - self.ny
+        log_s = (ny_in * np.log(PRIOR_YELLOW) + (self.ny - ny_in) * np.log(1 - PRIOR_YELLOW)
+                 + nr_in * np.log(PRIOR_RED) + (nr - nr_in) * np.log(1 - PRIOR_RED))
+        w = np.exp(log_s - log_s.max())
+        self.weight = (np.array(PRIOR_T)[:, None, None] * np.array(PRIOR_W)[None, :, None] * w[None, None, :])
+
+    def mass(self, mask: np.ndarray) -> float:
+        return float(self.weight[mask].sum())
+
+    # -- state ----------------------------------------------------------------
+    @property
+    def alive(self) -> np.ndarray:
+        m = np.where(self.allowed, self.miss, np.iinfo(np.int16).max)
+        return self.allowed & (m == m.min())
+
+    def min_miss(self) -> int:
+        return int(self.miss[self.allowed].min())
+
+    def size(self) -> int:
+        return int(self.alive.sum())
+
+    def record(self, answers: np.ndarray, yes: bool) -> None:
+        """Count the answer against every hypothesis that predicted otherwise."""
+        self.miss += (answers != yes)
+
+    def unrecord(self, answers: np.ndarray, yes: bool) -> None:
+        self.miss -= (answers != yes)
+
+    def pick(self, general: bool) -> tuple[int, int, int]:
+        """(T, W, S) of the most specific (or, for guessing answers, the most plausible
+        general) alive hypothesis: general = widest placement and winners, all yellow
+        chips, fewest red chips."""
+        t_idx, w_idx, s_idx = np.nonzero(self.alive)
+        s = self.S[s_idx]
+        ycount = self.popcount[s & self.ymask]
+        rcount = self.popcount[s & ~self.ymask & self.full]
+        tg = np.array(T_GENERALITY)[t_idx]
+        if general:  # np.lexsort: the last key is the primary one
+            key = np.lexsort((s, t_idx, rcount, -ycount, -w_idx, -tg))
+        else:
+            key = np.lexsort((s, t_idx, w_idx, tg, -(ycount + rcount)))
+        i = key[0]
+        return int(t_idx[i]), int(w_idx[i]), int(s_idx[i])
+
+    def bit_status(self, i: int) -> str:
+        """'in', 'out' or 'open' for demonstrated chip ``i`` over alive hypotheses."""
+        s = self.S[np.nonzero(self.alive.any(axis=(0, 1)))[0]]
+        inside = (s >> i) & 1
+        if inside.all():
+            return "in"
+        if not inside.any():
+            return "out"
+        return "open"
+
+    def open_parts(self) -> dict[str, bool]:
+        a = self.alive
+        return {"T": int(a.any(axis=(1, 2)).sum()) > 1, "W": int(a.any(axis=(0, 2)).sum()) > 1}
+
+    # -- evaluation ---------------------------------------------------------------
+    def evaluate(self, board: Board, player: int, empty_low: list[Cell], empty_high: list[Cell]) -> Evaluation:
+        """Every hypothesis's answer to "is ``board`` a win for ``player``?"."""
+        rows, cols = self.rows, self.columns
+        g = board.grid
+
+        def pad(a: np.ndarray) -> np.ndarray:
+            p = np.zeros((3 * rows, 3 * cols), dtype=bool)
+            p[rows:2 * rows, cols:2 * cols] = a
+            return p
+
+        def sl(p: np.ndarray, r: int, c: int) -> np.ndarray:
+            return p[r + 1:r + 2 * rows, c + 1:c + 2 * cols]
+
+        own, oth, emp = pad(g == player), pad(g == other(player)), pad(g == 0)
+        M = np.zeros((2 * rows - 1, 2 * cols - 1), dtype=np.int64)
+        for i, (r, c) in enumerate(self.cells):
+            M |= sl(own if i < self.ny else oth, r, c).astype(np.int64) << i
+        ok_low = np.ones(M.shape, dtype=bool)
+        for r, c in empty_low:
+            ok_low &= sl(emp, r, c)
+        ok_high = ok_low.copy()
+        for r, c in empty_high:
+            ok_high &= sl(emp, r, c)
+        o_r, o_c = rows - 1, cols - 1
+        groups = np.full(M.shape, 3, dtype=np.int8)  # 0 origin, 1 same row, 2 same column, 3 other
+        groups[o_r, :] = 1
+        groups[:, o_c] = 2
+        groups[o_r, o_c] = 0
+        has_y = (M & self.ymask) != 0
+        out = []
+        spurious = None
+        for ok in (ok_low, ok_high):
+            by_group = []
+            for gi in range(4):
+                masks = np.unique(M[(groups == gi) & ok & has_y])
+                y = np.zeros(self.S.shape, dtype=bool)
+                for m in masks:
+                    y |= (self.S & ~int(m)) == 0
+                by_group.append(y)
+            yes_t = np.stack([by_group[0], by_group[0] | by_group[1], by_group[0] | by_group[2],
+                              by_group[0] | by_group[1] | by_group[2] | by_group[3]])
+            if spurious is None:
+                spurious = np.stack([np.zeros_like(by_group[0]), by_group[1], by_group[2],
+                                     by_group[1] | by_group[2] | by_group[3]])
+            ans = np.zeros((4, 2, len(self.S)), dtype=bool)
+            ans[:, BOTH] = yes_t
+            if player == 1:
+                ans[:, YELLOW_ONLY] = yes_t
+            out.append(ans)
+        return Evaluation(out[0], out[1], spurious)

@@ -1,0 +1,749 @@
+"""The active learner: one demonstration plus yes/no questions give a win condition.
+
+``ConditionLearner`` is an incremental, UI-agnostic session: ask it for the
+next question, show the person the board, feed back the yes/no answer, repeat
+until it returns None, then read ``result()`` / ``describe()``. Questions are
+made the paper's way: the demonstrated branch of the game tree is manipulated
+(``translate``, ``add_action``, ``remove_action``) and turned back into a
+board; every question board is a legal position (gravity, and chip counts
+that alternating play from an empty board can reach).
+
+What is learned (see ``hypotheses``): which demonstrated chips matter (yellow
+= own, red = other), which nearby empty cells must stay empty, where the
+pattern may be placed and whether red wins the same way. The version space of
+hypotheses consistent with the answers is kept exactly; a question is only
+asked when some remaining hypotheses say yes and others no. General questions
+whose expected answer is yes come first (a whole translation with the colours
+swapped; all red chips taken away; every nearby empty cell filled); a "no" is
+split into smaller questions. Answers that contradict every remaining
+hypothesis (a mistaken or noisy teacher) are detected and the question is
+asked again with another board.
+
+``teach(teacher)`` runs a whole session: pre-win questions, a demonstration,
+the questions, the stated-back check, "is there another way to win?", until
+the teacher has no other way.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterable, NamedTuple, Sequence
+
+import numpy as np
+
+from .board import EMPTY, NAME, RED, YELLOW, Board
+from .gametree import Branch, GameTree, board_to_branch, is_legal_position
+from .hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, YELLOW_ONLY, Evaluation, VersionSpace
+from .rules import Condition, RuleSet
+
+ALL: tuple[str, ...] = ("p1_count", "p1_translation", "p2_actions", "either_actions", "colour")
+KIND_WORDS = {"p1_count": "which yellow chips are needed", "p1_translation": "where the pattern may be placed",
+              "p2_actions": "which red chips matter", "either_actions": "which empty cells must stay empty",
+              "colour": "whether red wins the same way"}
+NUMBERS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+
+Cell = tuple[int, int]
+
+
+def number_word(n: int) -> str:
+    return NUMBERS[n] if 0 <= n < len(NUMBERS) else str(n)
+
+
+def cell_words(cells: Iterable[Cell], limit: int = 6) -> str:
+    cells = sorted(cells)
+    words = [f"row {r}, column {c}" for r, c in cells[:limit]]
+    if len(cells) > limit:
+        words.append(f"{len(cells) - limit} more")
+    if len(words) <= 1:
+        return "".join(words)
+    return "; ".join(words[:-1]) + " and " + words[-1]
+
+
+@dataclass
+class Question:
+    """One yes/no question: "Is this (hypothetical) board a win for yellow/red?"
+
+    ``kind`` is the main question type (one of ``ALL``), ``kinds`` every type
+    the board tests at once; ``calls`` are the game-tree manipulations that
+    turn the demonstrated branch into ``branch``, in a person-readable form.
+    """
+
+    kind: str
+    branch: Branch
+    board: Board
+    player: int
+    calls: list[str]
+    text: str
+    change: str
+    kinds: tuple[str, ...] = ()
+    form: tuple = field(default=(), repr=False)
+    evaluation: Evaluation | None = field(default=None, repr=False, compare=False)
+    empty_test: frozenset = field(default=frozenset(), repr=False)
+
+
+@dataclass
+class _Candidate:
+    score: tuple
+    question: Question
+
+
+class ConditionLearner:
+    """Learns one win condition from ``demo`` (a yellow win) by asking questions.
+
+    ``known``: rules already learned; no question board is a win by them, so
+    every answer is about the new condition. ``budget``: the most questions.
+    ``question_types``: the types it may ask (the ablation removes some; a
+    removed type leaves its part of the hypothesis at the most specific
+    reading of the demonstration).
+    """
+
+    def __init__(self, demo: Board, known: RuleSet | None = None, budget: int = 15,
+                 question_types: Sequence[str] = ALL) -> None:
+        unknown = [t for t in question_types if t not in ALL]
+        if unknown:
+            raise ValueError(f"unknown question type {unknown[0]!r} (choose from {', '.join(ALL)})")
+        if demo.count(YELLOW) == 0:
+            raise ValueError("the demonstration has no yellow chip: show me a way for yellow to win")
+        if known is not None and known.conditions and known.is_win(demo, YELLOW):
+            raise ValueError(f"that board is already a win by '{known.winning_condition(demo, YELLOW).name}'; "
+                             "please show me a different way to win")
+        self.demo = demo.copy()
+        self.rows, self.columns = demo.rows, demo.columns
+        self.known = known if known is not None and known.conditions else None
+        self.budget = budget
+        self.types = tuple(question_types)
+        self.tree = GameTree(2, True, self.columns, self.rows)
+        self.demo_branch = board_to_branch(demo, pad=True)
+        self.yellow = demo.chips(YELLOW)
+        self.red = demo.chips(RED)
+        self.vs = VersionSpace(self.yellow, self.red, self.rows, self.columns,
+                               fix_yellow="p1_count" not in self.types, fix_red="p2_actions" not in self.types,
+                               fix_shown="p1_translation" not in self.types, fix_colour="colour" not in self.types)
+        self.empties = self._candidate_empties()
+        self.e_out: set[Cell] = set()
+        self.e_req: set[Cell] = set()
+        self.pools: list[set[Cell]] = []
+        if "either_actions" not in self.types:
+            self.e_req = set(self.empties)
+        self._normalise_empties()
+        self.history: list[tuple[Question, bool]] = []
+        self._h1_log: list[tuple[Board, int, bool]] = []
+        self.contradictions = 0
+        self._reask: Question | None = None
+        self._recheck_pool: frozenset | None = None
+        self._pending: Question | None = None
+
+    # -- the candidate empty cells ------------------------------------------------
+    def _candidate_empties(self) -> list[Cell]:
+        """Empty cells of the chips' bounding box grown by one cell left, right and up."""
+        chips = self.demo.chips()
+        r1 = max(r for r, _ in chips) + 1
+        c0, c1 = min(c for _, c in chips) - 1, max(c for _, c in chips) + 1
+        return [(r, c) for r in range(0, min(r1, self.rows - 1) + 1) for c in range(max(c0, 0), min(c1, self.columns - 1) + 1)
+                if self.demo[r, c] == EMPTY]
+
+    @property
+    def e_open(self) -> set[Cell]:
+        return set(self.empties) - self.e_out - self.e_req
+
+    def _normalise_empties(self) -> None:
+        """Resolve pools, and drop cells whose emptiness gravity already implies."""
+        changed = True
+        while changed:
+            changed = False
+            keep = []
+            for pool in self.pools:
+                live = pool - self.e_out
+                if live & self.e_req:
+                    changed = True
+                    continue
+                if len(live) == 1:
+                    self.e_req |= live
+                    changed = True
+                    continue
+                keep.append(pool)
+            self.pools = keep
+            for r, c in list(self.e_open):
+                if any((rr, c) in self.e_req for rr in range(r)):
+                    self.e_out.add((r, c))
+                    changed = True
+
+    # -- board composition ------------------------------------------------------------
+    def _compose(self, assign: dict[Cell, int], keep_clear: Iterable[Cell] = (), variant: int = 0) -> Board | None:
+        """A legal board with ``assign``'s chips (0 = keep empty), supports under them,
+        and filler chips far away so that the chip counts fit alternating play.
+
+        Supports are red, then alternate colours, then yellow, until the position
+        is one alternating play can reach; ``variant`` changes where fillers go.
+        """
+        for support, most in ((RED, 3), (0, 1), (YELLOW, 1)):
+            for pairs in range(most + 1):
+                board = self._compose_once(assign, keep_clear, variant, support, pairs)
+                if board is not None:
+                    return board
+        return None
+
+    def _compose_once(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
+                      support: int, pairs: int) -> Board | None:
+        rows, cols = self.rows, self.columns
+        fixed: dict[Cell, int] = {}
+        for (r, c), v in assign.items():
+            if not (0 <= r < rows and 0 <= c < cols):
+                return None
+            fixed[(r, c)] = v
+        k = 0
+        for c in range(cols):
+            top = max((r for (r, cc), v in fixed.items() if cc == c and v), default=-1)
+            for r in range(top):
+                v = fixed.get((r, c))
+                if v is None:
+                    fixed[(r, c)] = support or (YELLOW if k % 2 == 0 else RED)
+                    k += 1
+                elif v == EMPTY:
+                    return None
+        grid = np.zeros((rows, cols), dtype=np.int8)
+        for (r, c), v in fixed.items():
+            grid[r, c] = v
+        heights = [int(np.count_nonzero(grid[:, c])) for c in range(cols)]
+        ny, nr = int((grid == YELLOW).sum()), int((grid == RED).sum())
+        fillers = [YELLOW, RED] * pairs + [YELLOW] * max(0, nr - ny) + [RED] * max(0, ny - nr - 1)
+        clear = set(keep_clear) | {p for p, v in fixed.items() if v == EMPTY}
+        busy = {c for _, c in fixed} | {c for _, c in clear}
+        for colour in fillers:
+            best, best_key = None, None
+            for c in range(cols):
+                h = heights[c]
+                if h >= rows or (h, c) in clear:
+                    continue
+                dist = min((abs(c - b) for b in busy), default=3)
+                same = h >= 2 and grid[h - 1, c] == colour and grid[h - 2, c] == colour
+                key = (same, h, -min(dist, 3), c if variant % 2 == 0 else -c)
+                if best_key is None or key < best_key:
+                    best, best_key = c, key
+            if best is None:
+                return None
+            grid[heights[best], best] = colour
+            heights[best] += 1
+        board = Board.from_grid(grid)
+        return board if is_legal_position(board) else None
+
+    def _demo_assign(self) -> dict[Cell, int]:
+        return {p: YELLOW for p in self.yellow} | {p: RED for p in self.red}
+
+    def _calls(self, board: Board, shift: int = 0) -> list[str]:
+        """The manipulations that turn the demonstrated branch into ``board``'s, readable."""
+        calls: list[str] = []
+        stacks = [[int(self.demo.grid[r, c]) for r in range(self.demo.heights[c])] for c in range(self.columns)]
+        if shift and all(0 <= c + shift < self.columns for c in range(self.columns) if stacks[c]):
+            for p in (YELLOW, RED):
+                if self.demo.count(p):
+                    calls.append(f"translate({p}, {shift:+d})")
+            moved = [[] for _ in range(self.columns)]
+            for c in range(self.columns):
+                if stacks[c]:
+                    moved[c + shift] = stacks[c]
+            stacks = moved
+        for c in range(self.columns):
+            want = [int(board.grid[r, c]) for r in range(board.heights[c])]
+            have = stacks[c]
+            k = 0
+            while k < min(len(want), len(have)) and want[k] == have[k]:
+                k += 1
+            for v in reversed(have[k:]):
+                calls.append(f"remove_action({c}, {v})")
+            for v in want[k:]:
+                calls.append(f"add_action({c}, {v})")
+        return calls
+
+    def _question(self, kinds: tuple[str, ...], board: Board, player: int, change: str, form: tuple,
+                  shift: int = 0, empty_test: Iterable[Cell] = ()) -> Question:
+        extra = board.count(YELLOW) + board.count(RED)
+        change_text = change
+        return Question(kind=kinds[0], branch=board_to_branch(board), board=board, player=player,
+                        calls=self._calls(board, shift), text=f"Is this a win for {NAME[player]}?",
+                        change=change_text, kinds=kinds, form=form, empty_test=frozenset(empty_test))
+
+    # -- evaluation helpers -----------------------------------------------------------
+    def _evaluate(self, board: Board, player: int) -> Evaluation:
+        low = sorted(self.e_req)
+        return self.vs.evaluate(board, player, low, sorted(self.e_open))
+
+    def _known_win(self, board: Board, player: int) -> bool:
+        return self.known is not None and self.known.is_win(board, player)
+
+    # -- candidate questions ---------------------------------------------------------
+    def _live_chips(self) -> dict[Cell, int]:
+        """The demonstrated chips that may still matter (those known not to are left out)."""
+        return {p: (YELLOW if i < len(self.yellow) else RED) for i, p in enumerate(self.vs.cells)
+                if self.vs.bit_status(i) != "out"}
+
+    def _offsets(self, chips: Iterable[Cell], per_kind: int = 3) -> list[tuple[int, int]]:
+        """Translations that keep the chips on the board, nearest first, per direction."""
+        chips = list(chips)
+        rs = [r for r, _ in chips]
+        cs = [c for _, c in chips]
+        out: dict[int, list[tuple[int, int]]] = {0: [], 1: [], 2: []}
+        for dr in range(-min(rs), self.rows - max(rs)):
+            for dc in range(-min(cs), self.columns - max(cs)):
+                if (dr, dc) == (0, 0):
+                    continue
+                kind = 0 if dr == 0 else 1 if dc == 0 else 2
+                out[kind].append((dr, dc))
+        chosen = []
+        for kind in out:
+            out[kind].sort(key=lambda t: (abs(t[0]) + abs(t[1]), t[0] < 0, abs(t[1]), t[1] < 0))
+            chosen += out[kind][:per_kind]
+        return chosen
+
+    def _translation_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
+        parts = self.vs.open_parts()
+        can_t = "p1_translation" in self.types and parts["T"]
+        can_w = "colour" in self.types and parts["W"]
+        if not (can_t or can_w):
+            return
+        chips = self._live_chips()
+        offsets = ([(0, 0)] if can_w else []) + (self._offsets(chips) if can_t else [])
+        empties = sorted(self.e_open | self.e_req)
+        for dr, dc in offsets:
+            for swap in ((False, True) if can_w else (False,)):
+                if (dr, dc) == (0, 0) and not swap:
+                    continue
+                assign = {}
+                for (r, c), v in chips.items():
+                    assign[(r + dr, c + dc)] = (3 - v) if swap else v
+                clear = [(r + dr, c + dc) for r, c in empties
+                         if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
+                if (dr, dc) != (0, 0):
+                    clear += [p for p in self.yellow if p not in assign]
+                board = self._compose(assign, clear, variant)
+                if board is None:
+                    continue
+                kinds: tuple[str, ...] = ()
+                words = []
+                if (dr, dc) != (0, 0):
+                    kinds += ("p1_translation",)
+                    words.append("I moved the whole pattern " + shift_words(dr, dc))
+                if swap:
+                    kinds += ("colour",)
+                    words.append("I swapped the colours (red now has yellow's chips)")
+                yield self._question(kinds, board, RED if swap else YELLOW, " and ".join(words),
+                                     ("shift", dr == 0, dc == 0, swap), shift=dc if dr == 0 else 0), variant
+
+    def _count_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
+        if "p1_count" not in self.types:
+            return
+        clear = sorted(self.e_open | self.e_req)
+        for i, p in enumerate(self.yellow):
+            if self.vs.bit_status(i) != "open":
+                continue
+            assign = self._demo_assign()
+            assign[p] = RED
+            board = self._compose(assign, clear, variant)
+            if board is not None:
+                yield self._question(("p1_count",), board, YELLOW,
+                                     f"I changed the yellow chip at {cell_words([p])} into a red one",
+                                     ("count", p)), variant
+
+    def _red_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
+        if "p2_actions" not in self.types:
+            return
+        ny = len(self.yellow)
+        open_red = [p for i, p in enumerate(self.red) if self.vs.bit_status(ny + i) == "open"]
+        if not open_red:
+            return
+        groups = [open_red]
+        if len(open_red) > 1:
+            half = (len(open_red) + 1) // 2
+            groups += [open_red[:half], open_red[half:]]
+        groups += [[p] for p in open_red if len(open_red) > 2]
+        clear = sorted(self.e_open | self.e_req)
+        seen = set()
+        for group in groups:
+            key = tuple(group)
+            if key in seen:
+                continue
+            seen.add(key)
+            assign = self._demo_assign()
+            removed, turned = [], []
+            for r, c in sorted(group, reverse=True):
+                above = any(assign.get((rr, c), EMPTY) != EMPTY for rr in range(r + 1, self.rows))
+                if above:
+                    assign[(r, c)] = YELLOW
+                    turned.append((r, c))
+                else:
+                    assign[(r, c)] = EMPTY
+                    removed.append((r, c))
+            board = self._compose(assign, clear, variant)
+            if board is None:
+                continue
+            words = []
+            if removed:
+                words.append(f"I took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
+            if turned:
+                words.append(f"I changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
+            yield self._question(("p2_actions",), board, YELLOW, " and ".join(words), ("red", key)), variant
+
+    def _empty_tests(self) -> list[frozenset]:
+        if "either_actions" not in self.types or not self.e_open:
+            return []
+        if self._recheck_pool is not None:
+            return [self._recheck_pool]
+        pools = sorted((p - self.e_out for p in self.pools), key=len)
+        if pools:
+            cells = sorted(pools[0])
+            return [frozenset(cells[:(len(cells) + 1) // 2])]
+        return [frozenset(self.e_open)]
+
+    def _empty_candidates(self, variant_base: int) -> Iterable[tuple[Question, int, frozenset]]:
+        for x in self._empty_tests():
+            fill = set(x)
+            for r, c in list(fill):  # gravity: the open cells under a filled cell are filled too
+                for rr in range(r):
+                    if (rr, c) in self.e_open:
+                        fill.add((rr, c))
+            if any((rr, c) in self.e_req for r, c in fill for rr in range(r)):
+                continue
+            x = frozenset(fill)
+            for v in range(4):
+                variant = variant_base + v
+                assign = self._demo_assign()
+                for r, c in fill:
+                    colour = (RED, YELLOW, RED if r % 2 == 0 else YELLOW, RED if c % 2 == 0 else YELLOW)[v]
+                    assign[(r, c)] = colour if v < 4 else RED
+                clear = sorted((self.e_open - fill) | self.e_req)
+                board = self._compose(assign, clear, variant_base)
+                if board is None:
+                    continue
+                q = self._question(("either_actions",), board, YELLOW,
+                                   f"I dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}",
+                                   ("empty", x), empty_test=x)
+                yield q, variant, x
+
+    def _candidates(self) -> list[_Candidate]:
+        """Every question that splits the version space, scored by how evenly it splits
+        the (prior-weighted) hypotheses; a re-ask prefers the same question in another form."""
+        out: list[_Candidate] = []
+        alive = self.vs.alive
+        total = self.vs.mass(alive)
+        variants = (0, 1) if self._reask is not None else (0,)
+        order = 0
+        for variant in variants:
+            for gen in (self._translation_candidates, self._red_candidates, self._count_candidates):
+                for q, _ in gen(variant):
+                    order += 1
+                    if self._known_win(q.board, q.player):
+                        continue
+                    ev = self._evaluate(q.board, q.player)
+                    # hypotheses whose answer depends on unsettled empty cells are kept either way
+                    gone_if_yes = alive & ~ev.low
+                    gone_if_no = alive & ev.high
+                    if not gone_if_yes.any() or not gone_if_no.any():
+                        continue
+                    q.evaluation = ev
+                    chips = q.board.count(YELLOW) + q.board.count(RED)
+                    split = min(self.vs.mass(gone_if_yes), self.vs.mass(gone_if_no)) / total
+                    same = self._reask is not None and q.form == self._reask.form and q.board != self._reask.board
+                    out.append(_Candidate((0 if same else 1, -round(split, 9), chips, order), q))
+        if self._reask is None or not out:
+            for q, variant, x in self._empty_candidates(0):
+                order += 1
+                if self._known_win(q.board, YELLOW):
+                    continue
+                ev = self._evaluate(q.board, YELLOW)
+                if not (ev.low[alive].all() and not ev.spurious[:, None, :].repeat(2, 1)[alive].any()):
+                    continue  # not a clean test of these empty cells for every remaining hypothesis
+                if not self._empty_splits(x):
+                    continue
+                q.evaluation = ev
+                p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.e_open)
+                if self.pools or self._recheck_pool is not None:
+                    p_no = 0.5
+                chips = q.board.count(YELLOW) + q.board.count(RED)
+                out.append(_Candidate((1, -round(min(p_no, 1 - p_no), 9), chips, order), q))
+                break
+        return out
+
+    def _empty_splits(self, x: frozenset) -> bool:
+        if not (x & self.e_open):
+            return False
+        return all((p - self.e_out - x) for p in self.pools) or self._recheck_pool is not None
+
+    # -- the session ---------------------------------------------------------------------
+    def next_question(self) -> Question | None:
+        """The next question to ask, or None when done (or the budget is spent)."""
+        if self._pending is not None:
+            return self._pending
+        if len(self.history) >= self.budget:
+            return None
+        cands = self._candidates()
+        if not cands and self._reask is not None:
+            self._reask = None
+            cands = self._candidates()
+        if not cands:
+            return None
+        best = min(cands, key=lambda c: c.score)
+        self._pending = best.question
+        return best.question
+
+    def answer(self, question: Question, yes: bool) -> None:
+        """Record the person's answer to ``question`` (the one next_question gave)."""
+        if question is not self._pending:
+            raise ValueError("answer() must be given the question next_question() returned")
+        self._pending = None
+        self.history.append((question, bool(yes)))
+        if question.kind == "either_actions":
+            self._answer_empty(question.empty_test, bool(yes))
+            return
+        before = self.vs.min_miss()
+        self._h1_log.append((question.board, question.player, bool(yes)))
+        self._record(question.board, question.player, bool(yes))
+        self._reask = None
+        if self.vs.min_miss() > before:
+            # this answer contradicts every remaining hypothesis: ask it again another way
+            self.contradictions += 1
+            self._reask = question
+
+    def _record(self, board: Board, player: int, yes: bool) -> None:
+        """Count the answer against the hypotheses it rules out whatever the empty cells need."""
+        ev = self._evaluate(board, player)
+        self.vs.miss += ~ev.low if yes else ev.high
+
+    def _recompute(self) -> None:
+        """Re-read every earlier answer now that more empty cells are settled."""
+        self.vs.miss[:] = 0
+        for board, player, yes in self._h1_log:
+            self._record(board, player, yes)
+
+    def _answer_empty(self, x: frozenset, yes: bool) -> None:
+        self._answer_empty_state(x, yes)
+        self._recompute()
+
+    def _answer_empty_state(self, x: frozenset, yes: bool) -> None:
+        if self._recheck_pool is not None:
+            pool = self._recheck_pool
+            self._recheck_pool = None
+            if yes:
+                return  # the earlier "no" was the odd one out
+            self.e_out -= pool
+            self.pools.append(set(pool))
+            self._normalise_empties()
+            return
+        if yes:
+            self.e_out |= x & self.e_open
+            for pool in self.pools:
+                if not (pool - self.e_out) and not (pool & self.e_req):
+                    self.contradictions += 1
+                    self._recheck_pool = frozenset(pool)
+                    self.pools.remove(pool)
+                    break
+        else:
+            self.pools.append(set(x & self.e_open))
+        self._normalise_empties()
+
+    # -- results ----------------------------------------------------------------------------
+    def _hypothesis(self) -> tuple[int, int, int]:
+        return self.vs.pick(general=False)
+
+    def _result_cells(self) -> tuple[list[tuple[int, int, str]], Cell]:
+        t, w, s = self._hypothesis()
+        chips = [(p, "own" if i < len(self.yellow) else "other")
+                 for i, p in enumerate(self.vs.cells) if (s >> i) & 1]
+        empties = sorted(self.e_req | self.e_open)
+        empty_set = set(empties)
+        empties = [p for p in empties if (p[0] - 1, p[1]) not in empty_set]  # gravity implies the rest
+        anchor = min(p for p, kind in chips if kind == "own")
+        cells = [(r - anchor[0], c - anchor[1], kind) for (r, c), kind in chips]
+        cells += [(r - anchor[0], c - anchor[1], "empty") for r, c in empties]
+        return cells, anchor
+
+    def result(self) -> Condition:
+        """The most specific condition consistent with every answer so far."""
+        t, w, _ = self._hypothesis()
+        cells, (ar, ac) = self._result_cells()
+        if t == ANY:
+            anchors: Any = "any"
+        elif t == SHOWN:
+            anchors = ((ar, ac),)
+        elif t == ROW:
+            anchors = tuple((ar, c) for c in range(self.columns))
+        else:
+            anchors = tuple((r, ac) for r in range(self.rows))
+        winners = (YELLOW, RED) if w == BOTH else (YELLOW,)
+        name = shape_name(cells)
+        extra = {"description": self.describe(), "questions": len(self.history),
+                 "learned_from": self.demo.to_text()}
+        return Condition(name, tuple(cells), anchors, winners, extra)
+
+    def describe(self) -> str:
+        """The condition in words, e.g. "four yellow chips in a column, anywhere; red wins the same way"."""
+        t, w, _ = self._hypothesis()
+        cells, (ar, ac) = self._result_cells()
+        own = [(dr, dc) for dr, dc, k in cells if k == "own"]
+        oth = [(dr, dc) for dr, dc, k in cells if k == "other"]
+        emp = [(dr, dc) for dr, dc, k in cells if k == "empty"]
+        shape = line_shape(own) if not oth else None
+        if shape:
+            what = f"{number_word(len(own))} yellow chip{'s' if len(own) > 1 else ''} {shape}"
+        else:
+            what = (f"{number_word(len(own))} yellow and {number_word(len(oth))} red chip"
+                    f"{'s' if len(own) + len(oth) > 1 else ''} in the pattern shown"
+                    if oth else f"{number_word(len(own))} yellow chips in the pattern shown")
+        if emp:
+            what += f", with {number_word(len(emp))} empty cell{'s' if len(emp) > 1 else ''} beside them"
+        where = {ANY: "anywhere", SHOWN: f"only where shown (from row {ar}, column {ac})",
+                 ROW: f"anywhere along row {ar}", COLUMN: f"anywhere along column {ac}"}[t]
+        who = "red wins the same way" if w == BOTH else "only yellow wins this way"
+        return f"{what}, {where}; {who}"
+
+    def example_board(self) -> Board:
+        """A legal board that the learned condition calls a yellow win (the pattern where shown)."""
+        cells, (ar, ac) = self._result_cells()
+        assign = {}
+        for dr, dc, kind in cells:
+            assign[(ar + dr, ac + dc)] = {"own": YELLOW, "other": RED, "empty": EMPTY}[kind]
+        for variant in range(4):
+            board = self._compose(assign, (), variant)
+            if board is not None and not self._known_win(board, YELLOW):
+                return board
+        return self.demo.copy()
+
+    def unconfirmed(self) -> list[str]:
+        """What the questions did not settle (the most specific reading was kept)."""
+        out = []
+        for i, p in enumerate(self.vs.cells):
+            if self.vs.bit_status(i) == "open":
+                colour = "yellow" if i < len(self.yellow) else "red"
+                out.append(f"whether the {colour} chip at {cell_words([p])} matters")
+        parts = self.vs.open_parts()
+        if parts["T"]:
+            out.append("where the pattern may be placed")
+        if parts["W"]:
+            out.append("whether red wins the same way")
+        if self.e_open and "either_actions" in self.types:
+            out.append(f"whether the empty cells at {cell_words(self.e_open)} must stay empty")
+        return out
+
+
+def shift_words(dr: int, dc: int) -> str:
+    parts = []
+    if dc:
+        parts.append(f"{abs(dc)} column{'s' if abs(dc) > 1 else ''} to the {'right' if dc > 0 else 'left'}")
+    if dr:
+        parts.append(f"{abs(dr)} row{'s' if abs(dr) > 1 else ''} {'up' if dr > 0 else 'down'}")
+    return " and ".join(parts)
+
+
+def line_shape(own: list[Cell]) -> str | None:
+    """'in a row' / 'in a column' / 'on a diagonal' / 'on an anti-diagonal' for evenly spaced lines."""
+    if len(own) < 2:
+        return "alone" if own else None
+    pts = sorted(own)
+    for step, words in (((0, 1), "in a row"), ((1, 0), "in a column"), ((1, 1), "on a diagonal"),
+                        ((1, -1), "on an anti-diagonal")):
+        base = pts[0] if step != (1, -1) else max(pts, key=lambda p: (-p[0], p[1]))
+        line = [(base[0] + k * step[0], base[1] + k * step[1]) for k in range(len(pts))]
+        if sorted(line) == pts:
+            return words
+    return None
+
+
+def shape_name(cells: Sequence[tuple[int, int, str]]) -> str:
+    own = [(dr, dc) for dr, dc, k in cells if k == "own"]
+    if len(own) == len(cells):
+        shape = line_shape(own)
+        names = {"in a row": "row", "in a column": "column", "on a diagonal": "diagonal",
+                 "on an anti-diagonal": "anti-diagonal"}
+        if shape in names:
+            return names[shape]
+    return "pattern"
+
+
+# -- convenience drivers -----------------------------------------------------------------
+
+Oracle = Callable[[Board, int], bool]
+
+
+def learn_condition(demo: Board, oracle: Oracle, known: RuleSet | None = None, budget: int = 15,
+                    question_types: Sequence[str] = ALL) -> tuple[Condition, list[tuple[Question, bool]]]:
+    """Learn one condition from ``demo``, asking ``oracle(board, player)``."""
+    learner = ConditionLearner(demo, known, budget, question_types)
+    while (q := learner.next_question()) is not None:
+        learner.answer(q, oracle(q.board, q.player))
+    return learner.result(), list(learner.history)
+
+
+class TeachResult(NamedTuple):
+    """What ``teach`` returns: unpack as ``rules, report`` or read ``.rules``."""
+
+    rules: RuleSet
+    report: dict[str, Any]
+
+
+def _unique_name(name: str, taken: set[str]) -> str:
+    if name not in taken:
+        return name
+    k = 2
+    while f"{name}-{k}" in taken:
+        k += 1
+    return f"{name}-{k}"
+
+
+def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
+          log: Callable[[str], None] | None = None, max_conditions: int = 12) -> TeachResult:
+    """A whole teaching session against ``teacher`` (see ``SimulatedTeacher``).
+
+    Pre-win questions, then for each demonstration the questions and the
+    stated-back check, then "is there another way to win?" until the teacher
+    says no. A condition the teacher rejects is dropped and demonstrated again.
+    """
+    say = log or (lambda s: None)
+    players = teacher.players()
+    say(f"Robot: How many players can play this game?  Teacher: {players}")
+    alternating = teacher.alternating()
+    say(f"Robot: Do players take turns?  Teacher: {'yes' if alternating else 'no'}")
+    if players != 2 or not alternating:
+        raise ValueError("I can only learn Connect Four variants: two players taking turns")
+    rows, cols = teacher.truth.rows, teacher.truth.columns
+    GameTree(players, alternating, cols, rows)
+    conditions: list[Condition] = []
+    report: dict[str, Any] = {"conditions": [], "questions_total": 0, "rejected": 0, "contradictions": 0}
+    attempts = 0
+    while attempts < max_conditions:
+        attempts += 1
+        learned = RuleSet(conditions, rows, cols) if conditions else None
+        say("Robot: Can you please show me a way to win?" if not conditions else "Robot: Is there another way to win?")
+        demo = teacher.demonstrate(learned)
+        if demo is None:
+            say("Teacher: No, there is no other way to win.")
+            break
+        say("Teacher: (drops chips) I am done.\n" + "\n".join(demo.to_text()))
+        learner = ConditionLearner(demo, learned, budget, question_types)
+        while (q := learner.next_question()) is not None:
+            ans = teacher.is_win(q.board, q.player)
+            say(f"Robot: Question {len(learner.history) + 1} [{'+'.join(q.kinds)}]: {q.change}. {q.text}\n"
+                f"       calls: {', '.join(q.calls)}\n" + "\n".join("       " + ln for ln in q.board.to_text())
+                + f"\nTeacher: {'yes' if ans else 'no'}")
+            learner.answer(q, ans)
+        cond = learner.result()
+        example = learner.example_board()
+        say(f"Robot: I think I've got it: {learner.describe()}. For example:\n" + "\n".join(example.to_text()))
+        unsure = learner.unconfirmed()
+        if unsure:
+            say("Robot: I could not check " + "; ".join(unsure) + ".")
+        ok = teacher.confirm(cond, example)
+        say(f"Robot: Is that right?  Teacher: {'yes' if ok else 'no'}")
+        report["contradictions"] += learner.contradictions
+        entry = {"name": cond.name, "questions": len(learner.history), "description": learner.describe(),
+                 "confirmed": ok, "unconfirmed": unsure}
+        report["questions_total"] += len(learner.history)
+        if not ok:
+            report["rejected"] += 1
+            report.setdefault("rejected_conditions", []).append(entry)
+            continue
+        cond.name = _unique_name(cond.name, {c.name for c in conditions})
+        entry["name"] = cond.name
+        conditions.append(cond)
+        report["conditions"].append(entry)
+    return TeachResult(RuleSet(conditions, rows, cols), report)
+
+
+__all__ = ["ALL", "Question", "ConditionLearner", "learn_condition", "teach", "TeachResult"]
