@@ -7,19 +7,55 @@ cells and evaluates a camera port (tens of milliseconds per picture).
 """
 from __future__ import annotations
 
+import math
+import random
 from pathlib import Path
 from typing import Any
 
 import cv2
 import numpy as np
-from pydrake.geometry import RenderEngineVtkParams
-from pydrake.math import RigidTransform
+from pydrake.geometry import LightParameter, RenderEngineVtkParams, Rgba
+from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.systems.framework import Context
 
 from .board import Board
 from .station import PERSON_CAMERA, ROBOT_CAMERA, Station, StationError, build_station
 
 VIEWS = {"person": PERSON_CAMERA, "robot": ROBOT_CAMERA}
+BACKGROUND = [0.93, 0.93, 0.92]
+
+# Other rooms than the default camera headlight, for robustness checks of the vision.
+LIGHTING: dict[str, list[LightParameter]] = {
+    "dim_warm": [LightParameter(type="directional", color=Rgba(1.0, 0.88, 0.72), intensity=0.6,
+                                direction=[0.8, -0.3, -0.5], frame="world")],
+    "bright_cool_side": [
+        LightParameter(type="directional", color=Rgba(0.85, 0.92, 1.0), intensity=1.3,
+                       direction=[0.6, 0.8, -0.3], frame="world"),
+        LightParameter(type="point", color=Rgba(1, 1, 1), intensity=0.4, position=[0.3, 0.3, 1.4],
+                       frame="world", attenuation_values=[1, 0, 0])],
+}
+
+
+def render_params(lighting: str | None = None) -> RenderEngineVtkParams:
+    """VTK settings of the scene: our background, and one of LIGHTING (None: headlight)."""
+    if lighting is not None and lighting not in LIGHTING:
+        raise StationError(f"unknown lighting {lighting!r}; choose from {', '.join(sorted(LIGHTING))}")
+    return RenderEngineVtkParams(default_clear_color=BACKGROUND, lights=LIGHTING[lighting] if lighting else [])
+
+
+def jitter_pose(X: RigidTransform, rng: random.Random, metres: float = 0.01, degrees: float = 2.0) -> RigidTransform:
+    """X moved by up to +-metres along and turned up to +-degrees about each of its axes."""
+    dR = RollPitchYaw(*[math.radians(rng.uniform(-degrees, degrees)) for _ in range(3)]).ToRotationMatrix()
+    dp = np.array([rng.uniform(-metres, metres) for _ in range(3)])
+    return RigidTransform(X.rotation() @ dR, X.translation() + dp)
+
+
+def add_noise(image_rgb: np.ndarray, rng: random.Random, sigma: float = 6.0) -> np.ndarray:
+    """Sensor noise (Gaussian, sigma in 0..255 units) and an exposure change (gain, offset)."""
+    g = np.random.default_rng(rng.randrange(1 << 30))
+    gain, offset = rng.uniform(0.85, 1.15), rng.uniform(-12, 12)
+    out = image_rgb.astype(np.float32) * gain + offset + g.normal(0, sigma, image_rgb.shape)
+    return np.clip(out, 0, 255).astype(np.uint8)
 
 
 def _camera_name(view: str) -> str:
@@ -38,10 +74,11 @@ def render_state(station: Station, root_context: Context, view: str = "robot") -
 class Renderer:
     """Builds a robot-less scene with spare chips once; `render(board, view)` poses and shoots."""
 
-    def __init__(self, *, with_robot: bool = False, render_params: RenderEngineVtkParams | None = None,
+    def __init__(self, *, with_robot: bool = False, lighting: str | None = None,
                  camera_size: tuple[int, int] = (640, 480), board_pose: RigidTransform | None = None) -> None:
         self.station = build_station(with_robot=with_robot, spare_chips=True, occluder=True,
-                                     render_params=render_params, camera_size=camera_size, board_pose=board_pose)
+                                     render_params=render_params(lighting), camera_size=camera_size,
+                                     board_pose=board_pose)
         self.context = self.station.create_context()
 
     def camera_pose(self, view: str = "robot") -> RigidTransform:

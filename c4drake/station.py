@@ -17,8 +17,8 @@ from typing import Any
 
 import numpy as np
 from pydrake.geometry import (
-    ClippingRange, ColorRenderCamera, DepthRange, DepthRenderCamera, MakeRenderEngineVtk,
-    RenderCameraCore, RenderEngineVtkParams, Role,
+    ClippingRange, CollisionFilterDeclaration, GeometrySet, ColorRenderCamera, DepthRange, DepthRenderCamera, MakeRenderEngineVtk,
+    RenderCameraCore, RenderEngineVtkParams,
 )
 from pydrake.math import RigidTransform, RotationMatrix
 from pydrake.multibody.parsing import LoadModelDirectives, Parser, ProcessModelDirectives
@@ -144,6 +144,8 @@ class Station:
     meshcat: Any = None
     occluder: Any = None
     _held: dict = field(default_factory=dict)
+    _static_geometry: list = field(default_factory=list)
+    _filters: set = field(default_factory=set)
 
     # -- contexts -----------------------------------------------------------
     def create_context(self) -> Context:
@@ -161,6 +163,35 @@ class Station:
             self._place(pc, chip, chip.parking, lock=True)
         if self.occluder is not None:
             self.place_occluder(root_context, None)
+        self._refresh_filters(root_context)
+
+    def _refresh_filters(self, root_context: Context) -> None:
+        """Exclude contact among locked chips and the static scene (board, table, feeder).
+
+        Locked chips cannot move, yet their resting contacts (cylinder-box, cylinder-cylinder
+        via GJK) would still be computed every step; a transient filter in the SceneGraph
+        context skips them, while free chips and the robot still touch everything.
+        """
+        pc = self.plant_context(root_context)
+        sg = self.scene_graph.GetMyMutableContextFromRoot(root_context)
+        manager = self.scene_graph.collision_filter_manager(sg)
+        # Filter ids are unique across contexts: drop the one that is active in this context.
+        for old in [f for f in self._filters if manager.IsActive(f)]:
+            manager.RemoveDeclaration(old)
+            self._filters.discard(old)
+        group = list(self._static_geometry)
+        for chip in self.chips:
+            if chip.joint.is_locked(pc):
+                group += self.plant.GetCollisionGeometriesForBody(chip.body)
+        self._filters.add(manager.ApplyTransient(CollisionFilterDeclaration().ExcludeWithin(GeometrySet(group))))
+
+    def unlock_chips(self, root_context: Context, indices: list[int]) -> None:
+        """Free locked chips where they are (they collide again)."""
+        pc = self.plant_context(root_context)
+        for i in indices:
+            if self.chips[i].joint.is_locked(pc):
+                self.chips[i].joint.Unlock(pc)
+        self._refresh_filters(root_context)
 
     def place_occluder(self, root_context: Context, X_W: RigidTransform | None) -> None:
         """Put the cardboard box at X_W (None: back in storage, far out of sight); locked."""
@@ -248,6 +279,7 @@ class Station:
     def park(self, root_context: Context, index: int) -> None:
         """Put a chip back in storage (locked)."""
         self._place(self.plant_context(root_context), self.chips[index], self.chips[index].parking, lock=True)
+        self._refresh_filters(root_context)
 
     def set_board(self, root_context: Context, board: Board) -> None:
         """Pose chips in the cells of `board` (no physics), park the rest; all locked."""
@@ -271,6 +303,7 @@ class Station:
         for chip in self.chips:
             if chip.index not in used:
                 self._place(pc, chip, chip.parking, lock=True)
+        self._refresh_filters(root_context)
 
     def lock_settled(self, root_context: Context, speed: float = 0.003, spin: float = 0.3) -> list[int]:
         """Lock every free, unheld chip that is (nearly) at rest; returns their indices."""
@@ -283,6 +316,8 @@ class Station:
             if np.linalg.norm(V.translational()) < speed and np.linalg.norm(V.rotational()) < spin:
                 chip.joint.Lock(pc)
                 locked.append(chip.index)
+        if locked:
+            self._refresh_filters(root_context)
         return locked
 
     def drop_chip(self, simulator: Simulator, column: int, colour: int | str, *,
@@ -304,8 +339,10 @@ class Station:
         pc = self.plant_context(root)
         X_WRelease = g.X_WSlot(column) @ RigidTransform(R_CHIP_UPRIGHT, [0, 0, g.chip_radius + 0.002])
         self._place(pc, chip, X_WRelease, lock=False)
+        self._refresh_filters(root)
         self.settle(simulator, [index], max_time=max_time)
         chip.joint.Lock(pc)
+        self._refresh_filters(root)
         return self.cell_of(root, index)
 
     def settle(self, simulator: Simulator, indices: list[int], max_time: float = 3.0,
@@ -343,6 +380,7 @@ class Station:
             self.plant_context(root_context))
         self._place(self.plant_context(root_context), self.chips[index],
                     X_WPick @ RigidTransform(R_CHIP_UPRIGHT), lock=True)
+        self._refresh_filters(root_context)
         return index
 
     def grasp(self, root_context: Context, chip_index: int) -> None:
@@ -356,6 +394,7 @@ class Station:
             chip.joint.Unlock(pc)
         self.plant.SetConstraintActiveStatus(pc, chip.constraint_id, True)
         self._held[chip_index] = True
+        self._refresh_filters(root_context)
 
     def release(self, root_context: Context) -> int | None:
         """Switch off suction; returns the chip that was held, if any."""
@@ -526,7 +565,7 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
         plant.SetDefaultFloatingBaseBodyPose(box, OCCLUDER_STORED)
     geometry = _read_geometry(plant, scene_graph, board, bodies[0][1])
 
-    params = render_params or RenderEngineVtkParams(default_clear_color=[0.93, 0.93, 0.92])
+    params = render_params or RenderEngineVtkParams(default_clear_color=[0.93, 0.93, 0.92])  # = render.BACKGROUND
     scene_graph.AddRenderer(RENDERER, MakeRenderEngineVtk(params))
     ports: dict[str, Any] = {}
     cameras = {}
@@ -549,6 +588,10 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
         AddDefaultVisualization(builder, meshcat=meshcat)
     diagram = builder.Build()
     diagram.set_name("c4drake_station")
-    return Station(diagram=diagram, plant=plant, scene_graph=scene_graph, baxter=baxter, board=board,
+    static = []
+    for name in ("board", "table", "feeder"):
+        for body_index in plant.GetBodyIndices(plant.GetModelInstanceByName(name)):
+            static += plant.GetCollisionGeometriesForBody(plant.get_body(body_index))
+    return Station(_static_geometry=static, diagram=diagram, plant=plant, scene_graph=scene_graph, baxter=baxter, board=board,
                    chips=chips, ports=ports, cameras=cameras, geometry=geometry,
                    suction_body=suction_body, meshcat=meshcat, occluder=box)

@@ -11,25 +11,14 @@ import random
 
 import numpy as np
 import pytest
-from pydrake.geometry import LightParameter, RenderEngineVtkParams, Rgba
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from c4drake import cli
 from c4drake.board import RED, YELLOW, Board
-from c4drake.render import Renderer, load_png, render_state, save_png, to_halfblocks
+from c4drake.render import (LIGHTING, Renderer, add_noise, jitter_pose, load_png, render_state, save_png,
+                            to_halfblocks)
 from c4drake.station import build_station
 from c4drake.vision import detect_board_corners, locate_board, read_board
-
-LIGHTS = {
-    "dim_warm": [LightParameter(type="directional", color=Rgba(1.0, 0.88, 0.72), intensity=0.6,
-                                direction=[0.8, -0.3, -0.5], frame="world")],
-    "bright_cool_side": [
-        LightParameter(type="directional", color=Rgba(0.85, 0.92, 1.0), intensity=1.3,
-                       direction=[0.6, 0.8, -0.3], frame="world"),
-        LightParameter(type="point", color=Rgba(1, 1, 1), intensity=0.4, position=[0.3, 0.3, 1.4],
-                       frame="world", attenuation_values=[1, 0, 0])],
-}
-
 
 def legal_board(rng: random.Random) -> Board:
     """A board reached by alternating play from yellow (win or not), 0..42 chips."""
@@ -39,20 +28,6 @@ def legal_board(rng: random.Random) -> Board:
         board.drop(rng.choice(board.legal_moves()), player)
         player = RED if player == YELLOW else YELLOW
     return board
-
-
-def jittered(X: RigidTransform, rng: random.Random, metres: float = 0.01, degrees: float = 2.0) -> RigidTransform:
-    dR = RollPitchYaw(*[math.radians(rng.uniform(-degrees, degrees)) for _ in range(3)]).ToRotationMatrix()
-    dp = np.array([rng.uniform(-metres, metres) for _ in range(3)])
-    return RigidTransform(X.rotation() @ dR, X.translation() + dp)
-
-
-def noisy(img: np.ndarray, rng: random.Random, sigma: float = 6.0) -> np.ndarray:
-    """Sensor noise plus a global gain/offset (exposure) change."""
-    g = np.random.default_rng(rng.randrange(1 << 30))
-    gain, offset = rng.uniform(0.85, 1.15), rng.uniform(-12, 12)
-    out = img.astype(np.float32) * gain + offset + g.normal(0, sigma, img.shape)
-    return np.clip(out, 0, 255).astype(np.uint8)
 
 
 @pytest.fixture(scope="module")
@@ -78,21 +53,21 @@ def test_reads_under_camera_jitter_and_image_noise(renderer):
     try:
         for _ in range(100):
             board = legal_board(rng)
-            renderer.set_camera_pose("robot", jittered(nominal, rng))
-            _check(read_board(noisy(renderer.render(board, "robot"), rng)), board)
+            renderer.set_camera_pose("robot", jitter_pose(nominal, rng))
+            _check(read_board(add_noise(renderer.render(board, "robot"), rng)), board)
     finally:
         renderer.set_camera_pose("robot", None)
 
 
-@pytest.mark.parametrize("lights", sorted(LIGHTS))
-def test_reads_under_other_lighting(lights):
-    r = Renderer(render_params=RenderEngineVtkParams(default_clear_color=[0.93, 0.93, 0.92], lights=LIGHTS[lights]))
-    rng = random.Random(len(lights))
+@pytest.mark.parametrize("lighting", sorted(LIGHTING))
+def test_reads_under_other_lighting(lighting):
+    r = Renderer(lighting=lighting)
+    rng = random.Random(len(lighting))
     nominal = r.nominal_camera_pose("robot")
     for _ in range(40):
         board = legal_board(rng)
-        r.set_camera_pose("robot", jittered(nominal, rng))
-        _check(read_board(noisy(r.render(board, "robot"), rng)), board)
+        r.set_camera_pose("robot", jitter_pose(nominal, rng))
+        _check(read_board(add_noise(r.render(board, "robot"), rng)), board)
 
 
 def test_the_robot_view_is_mirrored_and_undone(renderer):
