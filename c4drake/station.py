@@ -185,6 +185,13 @@ class Station:
                 group += self.plant.GetCollisionGeometriesForBody(chip.body)
         self._filters.add(manager.ApplyTransient(CollisionFilterDeclaration().ExcludeWithin(GeometrySet(group))))
 
+    def lock_chip(self, root_context: Context, index: int) -> None:
+        """Lock one chip where it is (prefer this to Joint.Lock: it also skips its resting contacts)."""
+        pc = self.plant_context(root_context)
+        if not self.chips[index].joint.is_locked(pc):
+            self.chips[index].joint.Lock(pc)
+        self._refresh_filters(root_context)
+
     def unlock_chips(self, root_context: Context, indices: list[int]) -> None:
         """Free locked chips where they are (they collide again)."""
         pc = self.plant_context(root_context)
@@ -356,6 +363,7 @@ class Station:
         root = simulator.get_mutable_context()
         pc = self.plant_context(root)
         t0 = root.get_time()
+        self._refresh_filters(root)  # chips may have been locked or freed by hand since
 
         def poses() -> list[RigidTransform]:
             return [self.plant.EvalBodyPoseInWorld(pc, self.chips[i].body) for i in indices]
