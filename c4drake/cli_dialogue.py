@@ -49,6 +49,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--rules", type=Path, default=None, help="play with the rules in FILE (skips teaching)")
     p.add_argument("--out", type=Path, default=None,
                    help="where learned rules are saved (default: the data directory, printed)")
+    p.add_argument("--seed", type=int, default=None, help="seed for the robot's playing randomness")
     _common(p)
     p.set_defaults(func=play)
 
@@ -81,7 +82,7 @@ def _settings(args: argparse.Namespace, rules_path: Path, pictures: bool) -> Any
     width = args.picture_width or max(16, min(64, shutil.get_terminal_size().columns - 2))
     return Settings(rules_path=rules_path, budget=args.budget, pictures=pictures,
                     picture_width=width, pictures_dir=folder,
-                    time_limit=args.time_limit, default_level=args.level)
+                    time_limit=args.time_limit, default_level=args.level, seed=args.seed)
 
 
 def _robot(args: argparse.Namespace, say: Any) -> Any:

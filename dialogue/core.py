@@ -15,6 +15,7 @@ win?", then play.
 from __future__ import annotations
 
 import enum
+import random
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -68,6 +69,7 @@ class Settings:
     pictures_dir: Path | None = None
     time_limit: float = 2.0
     default_level: str = "3"
+    seed: int | None = None  # the robot's playing randomness (low levels), for replayable games
 
 
 def yes_no(text: str) -> bool | None:
@@ -177,6 +179,7 @@ class Dialogue:
         self.game: Game | None = None
         self.games_played = 0
         self._resume: Phase | None = None
+        self.rng = random.Random(settings.seed)
         self._picture_count = 0
 
     # -- speaking ------------------------------------------------------------
@@ -218,7 +221,7 @@ class Dialogue:
     # -- start ---------------------------------------------------------------
     def start(self) -> None:
         self.robot("Hello! I am Baxter. Teach me a game on this Connect Four board, and then we can play it.")
-        url = getattr(self.body, "meshcat_url", None)
+        url = self.body.meshcat_url
         if url:
             self.robot(f"You can watch me in your browser: {url}")
         if self.loaded is not None:
@@ -465,11 +468,23 @@ class Dialogue:
         colour, column = drop
         if not self._column_ok(self.demo_board, column):
             return
-        self.body.person_drop(column, colour)
-        row = self.demo_board.drop(column, colour)
-        self.drops.append((column, colour))
-        self.say(self.demo_board.ansi(highlight=[(row, column)]))
-        self.robot(f"A {NAME[colour]} chip fell into column {column}.")
+        landed = self._person_drop(column, colour)
+        if landed is None:
+            return
+        row = self.demo_board.drop(landed, colour)
+        self.drops.append((landed, colour))
+        self.say(self.demo_board.ansi(highlight=[(row, landed)]))
+        self.robot(f"A {NAME[colour]} chip fell into column {landed}.")
+
+    def _person_drop(self, column: int, colour: int) -> int | None:
+        """Drop the person's chip in the simulation; the column it settled in, None if it missed."""
+        cell = self.body.person_drop(column, colour)
+        if cell is None:
+            self.robot(f"That chip did not land in the board (column {column}); please try again.")
+            return None
+        if cell[1] != column:
+            self.robot(f"The chip bounced into column {cell[1]} instead of {column}.")
+        return int(cell[1])
 
     def _column_ok(self, board: Board, column: int) -> bool:
         if not 0 <= column < board.columns:
@@ -520,9 +535,9 @@ class Dialogue:
     def _look(self) -> Board | None:
         """The board as the robot's camera reads it; the reason is said when unsure."""
         result = self.body.look()
-        if not getattr(result, "confident", True):
-            self.robot(f"I am not sure about what I see: {getattr(result, 'reason', '') or 'no reason given'}.")
-        return getattr(result, "board", None)
+        if not result.confident:
+            self.robot(f"I am not sure about what I see: {result.reason or 'no reason given'}.")
+        return result.board
 
     def _on_seen(self, text: str) -> None:
         ans = yes_no(text)
@@ -574,7 +589,7 @@ class Dialogue:
             self.robot(f"(picture saved to {path[0]})")
         else:
             self._show_board(q.board)
-        change = getattr(q, "change", "") or ""
+        change = q.change
         if change and not again:
             self.robot(f"Question {self.asked}: {change}.".replace("..", "."))
         self.robot(q.text)
@@ -634,6 +649,7 @@ class Dialogue:
         if "description" not in cond.extra:
             cond.extra["description"] = self.learner.describe()
         base = self.rules or RuleSet([], self.demo_board.rows, self.demo_board.columns)
+        cond.name = unique_name(cond.name, {c.name for c in base.conditions})
         self.rules = RuleSet([*base.conditions, cond], base.rows, base.columns, base.extra)
         self.save()
         self.phase = Phase.ANOTHER
@@ -733,10 +749,12 @@ class Dialogue:
         column = drop[1]
         if not self._column_ok(g.board, column):
             return
-        self.body.person_drop(column, g.person)
-        g.board.drop(column, g.person)
-        g.moves.append(column)
-        self._after_move(f"You dropped a {NAME[g.person]} chip in column {column}.")
+        landed = self._person_drop(column, g.person)
+        if landed is None:
+            return
+        g.board.drop(landed, g.person)
+        g.moves.append(landed)
+        self._after_move(f"You dropped a {NAME[g.person]} chip in column {landed}.")
         if self.phase is Phase.MOVE:
             self._robot_turn()
 
@@ -750,23 +768,27 @@ class Dialogue:
     def _robot_turn(self) -> None:
         g = self.game
         assert g is not None
-        choice = g.engine.choose(g.board, g.robot, level=g.level, time_limit=self.settings.time_limit)
+        choice = g.engine.choose(g.board, g.robot, level=g.level, time_limit=self.settings.time_limit,
+                                 rng=self.rng)
         column = int(choice.column)
-        reason = getattr(choice, "reason", None)
+        reason = choice.reason
         if reason:
             self.robot(f"{reason[0].upper()}{reason[1:]}.".replace("..", "."))
         self.robot(f"I'll drop my {NAME[g.robot]} chip in column {column}. (my arm is moving)")
         report = self.body.robot_move(column, g.robot)
-        landed = getattr(report, "landed_column", column)
-        if not getattr(report, "ok", True):
-            msg = getattr(report, "message", "") or "my move did not go as planned"
-            self.robot(f"Oops: {msg}.")
+        landed = report.landed_column
+        seen = report.seen_board
+        if not report.ok:
+            self.robot(f"Oops: {report.message or 'my move did not go as planned'}.")
             if landed is None or not g.board.can_drop(landed):
-                self.robot("Please put my chip in the board for me, or type 'show' to see the board.")
-                landed = column
+                # The arm could not get a chip into the board: the person helps, in the simulation too.
+                self.robot(f"(you drop my {NAME[g.robot]} chip into column {column} for me)")
+                cell = self.body.person_drop(column, g.robot)
+                landed = int(cell[1]) if cell is not None else column
+                seen = None
         g.board.drop(landed, g.robot)
         g.moves.append(landed)
-        self._after_move(f"My chip is in column {landed}.", seen=getattr(report, "seen_board", None))
+        self._after_move(f"My chip is in column {landed}.", seen=seen)
         if self.phase is Phase.MOVE:
             self.robot("Your move: which column?")
 
@@ -811,6 +833,14 @@ class Dialogue:
             self._ask_level()
             return
         self._finish("Thank you for playing with me! Goodbye.")
+
+
+def unique_name(name: str, taken: set[str]) -> str:
+    """'column', 'column-2', ...: the engine explains its moves by condition names."""
+    k, out = 2, name
+    while out in taken:
+        out, k = f"{name}-{k}", k + 1
+    return out
 
 
 def parse_drop(text: str) -> tuple[int, int] | None:
