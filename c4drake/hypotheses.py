@@ -147,6 +147,51 @@ class VersionSpace:
         return {"T": int(a.any(axis=(1, 2)).sum()) > 1, "W": int(a.any(axis=(0, 2)).sum()) > 1}
 
     # -- evaluation ---------------------------------------------------------------
+    def _match_masks(self, board: Board, player: int, empty: list[Cell]) -> np.ndarray:
+        """``M[dr + rows - 1, dc + cols - 1]``: bitmask of demonstrated chips whose cell shifted
+        by (dr, dc) holds what they need, 0 where a cell of ``empty`` is off the board or filled."""
+        rows, cols = self.rows, self.columns
+        g = board.grid
+
+        def pad(a: np.ndarray) -> np.ndarray:
+            p = np.zeros((3 * rows, 3 * cols), dtype=bool)
+            p[rows:2 * rows, cols:2 * cols] = a
+            return p
+
+        own, oth, emp = pad(g == player), pad(g == other(player)), pad(g == 0)
+        M = np.zeros((2 * rows - 1, 2 * cols - 1), dtype=np.int64)
+        for i, (r, c) in enumerate(self.cells):
+            M |= (own if i < self.ny else oth)[r + 1:r + 2 * rows, c + 1:c + 2 * cols].astype(np.int64) << i
+        ok = np.ones(M.shape, dtype=bool)
+        for r, c in empty:
+            ok &= emp[r + 1:r + 2 * rows, c + 1:c + 2 * cols]
+        return np.where(ok, M, 0)
+
+    def _subsets_of_any(self, masks: np.ndarray) -> np.ndarray:
+        y = np.zeros(self.S.shape, dtype=bool)
+        for m in np.unique(masks[(masks & self.ymask) != 0]):
+            y |= (self.S & ~int(m)) == 0
+        return y
+
+    def evaluate_at(self, board: Board, player: int, empty: list[Cell], at: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+        """For a board showing the pattern moved by ``at``: (answer[T, W, S] counting only
+        that placement, spurious[S]: the chips match at some other offset)."""
+        M = self._match_masks(board, player, empty)
+        i, j = at[0] + self.rows - 1, at[1] + self.columns - 1
+        if not (0 <= i < M.shape[0] and 0 <= j < M.shape[1]):
+            raise ValueError(f"offset {at} is off the board")
+        here = self._subsets_of_any(M[i:i + 1, j:j + 1])
+        rest = M.copy()
+        rest[i, j] = 0
+        spurious = self._subsets_of_any(rest)
+        in_class = np.array([at == (0, 0), at[0] == 0, at[1] == 0, True])
+        yes_t = in_class[:, None] & here[None, :]
+        ans = np.zeros((4, 2, len(self.S)), dtype=bool)
+        ans[:, BOTH] = yes_t
+        if player == 1:
+            ans[:, YELLOW_ONLY] = yes_t
+        return ans, spurious
+
     def evaluate(self, board: Board, player: int, empty_low: list[Cell], empty_high: list[Cell]) -> Evaluation:
         """Every hypothesis's answer to "is ``board`` a win for ``player``?"."""
         rows, cols = self.rows, self.columns

@@ -78,6 +78,8 @@ class Question:
     form: tuple = field(default=(), repr=False)
     evaluation: Evaluation | None = field(default=None, repr=False, compare=False)
     empty_test: frozenset = field(default=frozenset(), repr=False)
+    at: tuple[int, int] = field(default=(0, 0), repr=False)
+    base: Any = field(default=None, repr=False, compare=False)
 
 
 @dataclass
@@ -126,7 +128,7 @@ class ConditionLearner:
             self.e_req = set(self.empties)
         self._normalise_empties()
         self.history: list[tuple[Question, bool]] = []
-        self._h1_log: list[tuple[Board, int, bool]] = []
+        self._h1_log: list[tuple] = []
         self.contradictions = 0
         self._reask: Question | None = None
         self._recheck_pool: frozenset | None = None
@@ -225,6 +227,15 @@ class ConditionLearner:
             heights[best] += 1
         board = Board.from_grid(grid)
         return board if is_legal_position(board) else None
+
+    def _compose_plain(self, chips: dict[Cell, int]) -> Board:
+        """The chips with supports only (gravity, no turn-order repair): for quick checks."""
+        board = Board(self.rows, self.columns)
+        for c in range(self.columns):
+            top = max((r for (r, cc) in chips if cc == c), default=-1)
+            for r in range(top + 1):
+                board.drop(c, chips.get((r, c), RED))
+        return board
 
     def _demo_assign(self) -> dict[Cell, int]:
         return {p: YELLOW for p in self.yellow} | {p: RED for p in self.red}
@@ -383,40 +394,126 @@ class ConditionLearner:
             yield self._question(("p2_actions",), board, YELLOW, " and ".join(words), ("red", key)), variant
 
     def _empty_tests(self) -> list[frozenset]:
+        """Sets of open empty cells to fill, largest first: everything (expected yes), else
+        halves and quarters of it; when a "no" left a pool, halves of the smallest pool."""
         if "either_actions" not in self.types or not self.e_open:
             return []
         if self._recheck_pool is not None:
             return [self._recheck_pool]
         pools = sorted((p - self.e_out for p in self.pools), key=len)
-        if pools:
-            cells = sorted(pools[0])
-            return [frozenset(cells[:(len(cells) + 1) // 2])]
-        return [frozenset(self.e_open)]
+        cells = sorted(pools[0] if pools else self.e_open)
+        tests = [] if pools else [frozenset(cells)]
+        for parts in (2, 4, len(cells)):
+            size = -(-len(cells) // parts)
+            for k in range(0, len(cells), size):
+                chunk = frozenset(cells[k:k + size])
+                if chunk not in tests and len(chunk) < len(cells):
+                    tests.append(chunk)
+        return tests
 
-    def _empty_candidates(self, variant_base: int) -> Iterable[tuple[Question, int, frozenset]]:
-        for x in self._empty_tests():
-            fill = set(x)
-            for r, c in list(fill):  # gravity: the open cells under a filled cell are filled too
-                for rr in range(r):
-                    if (rr, c) in self.e_open:
-                        fill.add((rr, c))
-            if any((rr, c) in self.e_req for r, c in fill for rr in range(r)):
-                continue
-            x = frozenset(fill)
-            for v in range(4):
-                variant = variant_base + v
-                assign = self._demo_assign()
-                for r, c in fill:
-                    colour = (RED, YELLOW, RED if r % 2 == 0 else YELLOW, RED if c % 2 == 0 else YELLOW)[v]
-                    assign[(r, c)] = colour if v < 4 else RED
-                clear = sorted((self.e_open - fill) | self.e_req)
-                board = self._compose(assign, clear, variant_base)
-                if board is None:
-                    continue
-                q = self._question(("either_actions",), board, YELLOW,
-                                   f"I dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}",
-                                   ("empty", x), empty_test=x)
-                yield q, variant, x
+    def _fill_colours(self, fill: set[Cell], v: int) -> dict[Cell, int]:
+        """Colours for the filled cells: all red, all yellow, by row or column parity, or
+        chosen to balance the chip counts (alternating up each column)."""
+        if v < 4:
+            return {(r, c): (RED, YELLOW, RED if r % 2 == 0 else YELLOW, RED if c % 2 == 0 else YELLOW)[v]
+                    for r, c in fill}
+        ny, nr = len(self.yellow), len(self.red)
+        out = {}
+        for r, c in sorted(fill, key=lambda p: (p[1], p[0])):
+            below = out.get((r - 1, c), self.demo[r - 1, c] if r > 0 else 0)
+            colour = YELLOW if ny <= nr else RED
+            if below == colour and v == 5:
+                colour = 3 - colour
+            out[(r, c)] = colour
+            ny, nr = ny + (colour == YELLOW), nr + (colour == RED)
+        return out
+
+    def _red_change(self, assign: dict[Cell, int], reds: Iterable[Cell]) -> tuple[list[Cell], list[Cell]]:
+        """Take away the given red chips (or turn them yellow where chips rest on them)."""
+        removed, turned = [], []
+        for r, c in sorted(reds, reverse=True):
+            above = any(assign.get((rr, c), EMPTY) != EMPTY for rr in range(r + 1, self.rows))
+            if above:
+                assign[(r, c)] = YELLOW
+                turned.append((r, c))
+            else:
+                assign[(r, c)] = EMPTY
+                removed.append((r, c))
+        return removed, turned
+
+    def _clean_candidates(self) -> Iterable[tuple[Question, tuple[int, int], frozenset, int]]:
+        """Combined questions that are clean tests: the pattern (maybe moved, maybe without
+        the red chips still in doubt) with open empty cells filled, on a board where no
+        remaining hypothesis can match anywhere else. The answer is then "the pattern holds
+        where I put it" AND "none of the filled cells had to stay empty"."""
+        tests = self._empty_tests() or [frozenset()]
+        ny = len(self.yellow)
+        open_red = [p for i, p in enumerate(self.red) if self.vs.bit_status(ny + i) == "open"] \
+            if "p2_actions" in self.types else []
+        chips = self._live_chips()
+        offsets = [(0, 0)]
+        if "p1_translation" in self.types and self.vs.open_parts()["T"]:
+            by_kind: dict[int, tuple[int, int]] = {}
+            for t in self._offsets(chips, per_kind=1):
+                by_kind.setdefault(0 if t[0] == 0 else 1 if t[1] == 0 else 2, t)
+            offsets = [by_kind[k] for k in (2, 1, 0) if k in by_kind] + offsets
+        alive = self.vs.alive
+        e_req = sorted(self.e_req)
+        # a hypothesis that matches inside the pattern itself spoils every such board: skip
+        _, inside = self.vs.evaluate_at(self._compose_plain(chips), YELLOW, e_req, (0, 0))
+        if (inside[None, None, :] & alive).any():
+            return
+        for x in tests[:4]:
+            for reds in ([open_red, []] if open_red else [[]]):
+                for dr, dc in offsets:
+                    if not x and not reds and (dr, dc) == (0, 0):
+                        continue
+                    fill = set(x)
+                    for r, c in list(fill):  # gravity: open cells under a filled cell are filled too
+                        for rr in range(r):
+                            if (rr, c) in self.e_open:
+                                fill.add((rr, c))
+                    if any((rr, c) in self.e_req for r, c in fill for rr in range(r)):
+                        continue
+                    xs = frozenset(fill)
+                    if any(not (0 <= r + dr < self.rows and 0 <= c + dc < self.columns)
+                           for r, c in set(self.e_req) | self.e_open):
+                        continue
+                    for v in (4, 5, 0, 1, 2, 3):
+                        base = dict(chips)
+                        removed, turned = self._red_change(base, reds)
+                        base |= self._fill_colours(fill, v) if fill else {}
+                        assign = {(r + dr, c + dc): val for (r, c), val in base.items()}
+                        clear = [(r + dr, c + dc) for r, c in (self.e_open - fill) | self.e_req]
+                        if (dr, dc) != (0, 0):
+                            clear += [p for p in self.yellow if p not in assign]
+                        board = self._compose(assign, clear, 0)
+                        if board is None or self._known_win(board, YELLOW):
+                            continue
+                        ans, spurious = self.vs.evaluate_at(board, YELLOW, e_req, (dr, dc))
+                        if (spurious[None, None, :] & alive).any():
+                            continue
+                        kinds: list[str] = []
+                        words = []
+                        if (dr, dc) != (0, 0):
+                            kinds.append("p1_translation")
+                            words.append("moved the whole pattern " + shift_words(dr, dc))
+                        if removed or turned:
+                            kinds.append("p2_actions")
+                        if removed:
+                            words.append(f"took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
+                        if turned:
+                            words.append(f"changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
+                        if fill:
+                            kinds.insert(0, "either_actions")
+                            words.append(f"dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}"
+                                         + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
+                        text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
+                        q = self._question(tuple(kinds), board, YELLOW, text, ("clean", xs, tuple(reds), (dr, dc)),
+                                           shift=dc if dr == 0 else 0, empty_test=xs)
+                        q.at = (dr, dc)
+                        yield q, (dr, dc), xs, v
+                        break
 
     def _candidates(self) -> list[_Candidate]:
         """Every question that splits the version space, scored by how evenly it splits
@@ -441,25 +538,33 @@ class ConditionLearner:
                     q.evaluation = ev
                     chips = q.board.count(YELLOW) + q.board.count(RED)
                     split = min(self.vs.mass(gone_if_yes), self.vs.mass(gone_if_no)) / total
-                    same = self._reask is not None and q.form == self._reask.form and q.board != self._reask.board
-                    out.append(_Candidate((0 if same else 1, -round(split, 9), chips, order), q))
+                    if self._reask is not None:
+                        same = q.form == self._reask.form and q.board != self._reask.board
+                        klass = 0 if same else 1
+                    elif split < 0.02:
+                        klass = 4
+                    else:  # the paper's order: P1 (placement and colour, then count), P2, either
+                        klass = {"p1_translation": 1, "colour": 1, "p1_count": 2}.get(q.kind, 3)
+                    out.append(_Candidate((klass, -round(split, 9), chips, order), q))
         if self._reask is None or not out:
-            for q, variant, x in self._empty_candidates(0):
+            for q, at, x, _ in self._clean_candidates():
                 order += 1
-                if self._known_win(q.board, YELLOW):
+                ans, _ = self.vs.evaluate_at(q.board, YELLOW, sorted(self.e_req), at)
+                base_no = alive & ~ans
+                if base_no.any():
+                    if not (alive & ans).any():
+                        continue
+                    gain = self.vs.mass(base_no) / total
+                elif x and self._empty_splits(x):
+                    gain = 0.0
+                else:
                     continue
-                ev = self._evaluate(q.board, YELLOW)
-                if not (ev.low[alive].all() and not ev.spurious[:, None, :].repeat(2, 1)[alive].any()):
-                    continue  # not a clean test of these empty cells for every remaining hypothesis
-                if not self._empty_splits(x):
-                    continue
-                q.evaluation = ev
                 p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.e_open)
                 if self.pools or self._recheck_pool is not None:
                     p_no = 0.5
-                chips = q.board.count(YELLOW) + q.board.count(RED)
-                out.append(_Candidate((1, -round(min(p_no, 1 - p_no), 9), chips, order), q))
-                break
+                parts = int(bool(x)) + int(at != (0, 0)) + int("p2_actions" in q.kinds)
+                q.base = ans
+                out.append(_Candidate((0, -parts, -round(gain + p_no, 9), order), q))
         return out
 
     def _empty_splits(self, x: frozenset) -> bool:
@@ -489,33 +594,46 @@ class ConditionLearner:
         if question is not self._pending:
             raise ValueError("answer() must be given the question next_question() returned")
         self._pending = None
-        self.history.append((question, bool(yes)))
-        if question.kind == "either_actions":
-            self._answer_empty(question.empty_test, bool(yes))
-            return
+        yes = bool(yes)
+        self.history.append((question, yes))
         before = self.vs.min_miss()
-        self._h1_log.append((question.board, question.player, bool(yes)))
-        self._record(question.board, question.player, bool(yes))
+        if question.form and question.form[0] == "clean":
+            x = question.empty_test
+            base = question.base
+            pure_empty = not (self.vs.alive & ~base).any()
+            self._h1_log.append(("clean", question.board, question.player, question.at, x, yes))
+            if yes:
+                self._answer_empty_state(x, True)
+            elif pure_empty and x:
+                self._answer_empty_state(x, False)
+            self._recompute()
+        else:
+            self._h1_log.append(("plain", question.board, question.player, (0, 0), frozenset(), yes))
+            self._record(self._h1_log[-1])
         self._reask = None
         if self.vs.min_miss() > before:
             # this answer contradicts every remaining hypothesis: ask it again another way
             self.contradictions += 1
             self._reask = question
 
-    def _record(self, board: Board, player: int, yes: bool) -> None:
-        """Count the answer against the hypotheses it rules out whatever the empty cells need."""
-        ev = self._evaluate(board, player)
-        self.vs.miss += ~ev.low if yes else ev.high
+    def _record(self, entry: tuple) -> None:
+        """Count an answer against the hypotheses it rules out whatever the open empty cells need."""
+        kind, board, player, at, x, yes = entry
+        if kind == "plain":
+            ev = self._evaluate(board, player)
+            self.vs.miss += ~ev.low if yes else ev.high
+            return
+        ans, _ = self.vs.evaluate_at(board, player, sorted(self.e_req), at)
+        if yes:
+            self.vs.miss += ~ans
+        elif not (x - self.e_out):
+            self.vs.miss += ans  # the filled cells are known not to matter: the pattern itself failed
 
     def _recompute(self) -> None:
         """Re-read every earlier answer now that more empty cells are settled."""
         self.vs.miss[:] = 0
-        for board, player, yes in self._h1_log:
-            self._record(board, player, yes)
-
-    def _answer_empty(self, x: frozenset, yes: bool) -> None:
-        self._answer_empty_state(x, yes)
-        self._recompute()
+        for entry in self._h1_log:
+            self._record(entry)
 
     def _answer_empty_state(self, x: frozenset, yes: bool) -> None:
         if self._recheck_pool is not None:
