@@ -144,13 +144,14 @@ class Engine:
     """Negamax with alpha-beta, iterative deepening, a transposition table and
     exact solving, compiled from one rule set."""
 
-    def __init__(self, rules: RuleSet, tt_bits: int = 20) -> None:
+    def __init__(self, rules: RuleSet, tt_bits: int = 20, pure: bool = False) -> None:
+        """``pure`` forces the uncompiled kernel (tests compare the two back ends)."""
         self.rules = rules
         self.rows, self.columns = rules.rows, rules.columns
         R, C = self.rows, self.columns
         self.bits = C * (R + 1)
         self.cells = R * C
-        self.k = _kernel_for(self.bits)
+        self.k = _kernel_for(10 ** 6 if pure else self.bits)
         self.pure = self.k is not _jit_kernel
         centre = (C - 1) / 2
         self.order = sorted(range(C), key=lambda c: (abs(c - centre), c))
@@ -380,7 +381,8 @@ class Engine:
             depth = 1
         top = max(vals.values())
         best = [c for c in pos.legal if vals[c] == top]
-        if p_random and _uniform(rng) < p_random:
+        # level 1 may blunder anywhere; level 2 only when it sees no forced win
+        if p_random and (depth == 1 or top < SCALE) and _uniform(rng) < p_random:
             col = _pick(rng, pos.legal)
         elif sigma:
             noisy = {c: v + _gauss(rng, sigma) for c, v in vals.items()}

@@ -1,0 +1,164 @@
+"""Engine levels, explanations, errors, the `analyze` command and `experiment standard`."""
+from __future__ import annotations
+
+import argparse
+import json
+import random
+
+import pytest
+
+from c4drake import cli
+from c4drake.board import RED, YELLOW, Board, BoardError
+from c4drake.engine import LEVELS, Engine, EngineError
+from c4drake.engine_reference import VARIANTS, reference_solve, variant
+from c4drake.experiment_standard import add_parser, run_standard
+from c4drake.rules import play_outcome, standard
+
+from test_engine_reference import random_positions
+
+
+@pytest.fixture(scope="module")
+def engine() -> Engine:
+    return Engine(standard())
+
+
+@pytest.mark.parametrize("name", VARIANTS)
+def test_every_level_plays_a_legal_move(name):
+    rules = variant(name)
+    eng = Engine(rules)
+    for board, player in random_positions(rules, 3, 9, seed=2):
+        for level in LEVELS:
+            choice = eng.choose(board, player, level=level, time_limit=0.2, rng=random.Random(1))
+            assert board.can_drop(choice.column)
+            assert choice.nodes > 0 and choice.depth >= 1
+
+
+@pytest.mark.parametrize("level", ["paper", 2, 3, 4, 5, "perfect"])
+def test_takes_a_win_and_says_so(engine, level):
+    board = Board.from_moves("010101")  # yellow has three in column 0
+    choice = engine.choose(board, YELLOW, level=level, time_limit=0.5)
+    assert choice.column == 0
+    assert choice.exact and choice.value == 1 and choice.plies == 1
+    assert choice.reason == "this completes my column, so I win"
+
+
+@pytest.mark.parametrize("level", ["paper", 2, 3, 4, 5, "perfect"])
+def test_blocks_an_immediate_threat_and_names_it(engine, level):
+    board = Board.from_moves("01010")  # yellow threatens the top of column 0
+    choice = engine.choose(board, RED, level=level, time_limit=0.5)
+    assert choice.column == 0
+    assert choice.reason == "I had to block your three in a column"
+
+
+def test_reason_for_a_double_threat(engine):
+    board = Board.from_moves("3344")
+    assert engine.reason(board, YELLOW, 5) == "this makes two ways for me to win by row"
+    assert engine.reason(board, YELLOW, 0) is None
+
+
+def test_never_hands_the_opponent_a_capped_row():
+    rules = variant("capped", 4, 5)
+    board = Board.from_text([".....", ".....", "YY...", "RRR.Y"])
+    eng = Engine(rules)
+    # a yellow chip in column 3 would complete red's three-plus-yellow-cap
+    assert reference_solve(rules, board, YELLOW)[2] == eng.solve(board, YELLOW, 30).best_moves
+    assert 3 not in eng.solve(board, YELLOW, 30).best_moves
+    for level in ("paper", 2, 3, 4, 5, "perfect"):
+        assert eng.choose(board, YELLOW, level=level, time_limit=0.3).column != 3
+
+
+def test_low_levels_vary_strong_levels_are_repeatable(engine):
+    empty = Board()
+    gentle = {engine.choose(empty, YELLOW, level=1, rng=random.Random(s)).column for s in range(20)}
+    assert len(gentle) > 2
+    board = Board.from_moves("33443")
+    firm = {engine.choose(board, RED, level="paper").column for _ in range(3)}
+    assert len(firm) == 1
+
+
+def test_errors(engine):
+    with pytest.raises(EngineError, match="already over"):
+        engine.choose(Board.from_moves("0101010"), RED)
+    with pytest.raises(EngineError, match="unknown level"):
+        engine.choose(Board(), YELLOW, level=9)
+    with pytest.raises(BoardError, match="rules are for 6 x 7"):
+        engine.choose(Board(5, 4), YELLOW)
+    with pytest.raises(EngineError, match="time limit"):
+        engine.solve(Board(), YELLOW, 0)
+
+
+def test_unsolved_search_still_names_a_move(engine):
+    analysis = engine.solve(Board(), YELLOW, time_limit=0.3)
+    assert not analysis.exact and analysis.value is None and analysis.plies is None
+    assert len(analysis.best_moves) == 1 and 0 <= analysis.best_moves[0] < 7
+
+
+def _analyze(capsys, *argv):
+    rc = cli.main(["analyze", *argv])
+    out = capsys.readouterr()
+    return rc, out.out, out.err
+
+
+def test_analyze_json_matches_reference(capsys):
+    rules = standard()
+    board, player = random_positions(rules, 1, 28, seed=8)[0]
+    moves = "".join(str(c) for _, c in board.history)
+    rc, out, _ = _analyze(capsys, "--moves", moves, "--json")
+    assert rc == 0
+    data = json.loads(out)
+    assert set(data) == {"value", "plies", "exact", "best_moves", "depth", "nodes", "seconds"}
+    assert data["exact"] is True
+    assert (data["value"], data["plies"], data["best_moves"]) == reference_solve(rules, board, player)
+
+
+def test_analyze_with_a_rules_file(tmp_path, capsys):
+    rules = variant("corners", 5, 4)
+    path = tmp_path / "corners.json"
+    rules.save(path)
+    board, player = random_positions(rules, 1, 8, seed=4)[0]
+    moves = "".join(str(c) for _, c in board.history)
+    rc, out, _ = _analyze(capsys, "--moves", moves, "--rules", str(path), "--json")
+    data = json.loads(out)
+    assert rc == 0 and (data["value"], data["plies"], data["best_moves"]) == reference_solve(rules, board, player)
+    rc, out, _ = _analyze(capsys, "--moves", moves, "--rules", str(path))
+    assert rc == 0 and "best moves:" in out
+
+
+@pytest.mark.parametrize("moves,message", [
+    ("39", "move 2 (9): column 9 is off the board"),
+    ("0101010", "the game is already over after move 7: yellow has won"),
+    ("01010101", "moves after it cannot be played"),
+    ("3a", "'a' is not a column digit"),
+    ("0000000", "move 7 (0): column 0 is full"),
+])
+def test_analyze_rejects_bad_sequences(capsys, moves, message):
+    rc, _, err = _analyze(capsys, "--moves", moves)
+    assert rc == 2 and message in err and err.startswith("c4drake: error:")
+
+
+def test_experiment_standard_runs_and_its_log_replays():
+    res = run_standard(games=2, seed=3, rules=standard(), strong_time=0.05)
+    assert res["paper_reported"]["wins"] == 7
+    names = {c.name for c in standard().conditions}
+    for key in ("paper_level", "strong_level"):
+        s = res[key]
+        assert s["wins"] + s["losses"] + s["draws"] == 2
+        for g in s["games"]:
+            _, result = play_outcome(standard(), [int(c) for c in g["moves"]])
+            robot = YELLOW if g["robot"] == "yellow" else RED
+            expect = "draw" if result == 0 else ("win" if result == robot else "loss")
+            assert g["result"] == expect and g["recognised"]
+            assert (g["condition"] in names) if result else g["condition"] is None
+
+
+def test_experiment_standard_registers_under_an_experiment_parser(capsys, monkeypatch):
+    # the learner's own tests cover teaching; here only the command's wiring is under test
+    monkeypatch.setattr("c4drake.experiment_standard.learned_rules", lambda seed=0: (standard(), "standard"))
+    parser = argparse.ArgumentParser()
+    sub = parser.add_subparsers(dest="command")
+    exp = sub.add_parser("experiment").add_subparsers(dest="which")
+    add_parser(exp)
+    args = parser.parse_args(["experiment", "standard", "--games", "1", "--strong-time", "0.05", "--json"])
+    assert args.func(args) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["paper_level"]["wins"] + data["paper_level"]["losses"] + data["paper_level"]["draws"] == 1
