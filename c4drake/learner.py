@@ -129,6 +129,8 @@ class ConditionLearner:
         self._normalise_empties()
         self.history: list[tuple[Question, bool]] = []
         self._h1_log: list[tuple] = []
+        self._joint: list[tuple] = []
+        self._asked_forms: set[tuple] = set()
         self.contradictions = 0
         self._reask: Question | None = None
         self._recheck_pool: frozenset | None = None
@@ -170,18 +172,21 @@ class ConditionLearner:
                     changed = True
 
     # -- board composition ------------------------------------------------------------
-    def _compose(self, assign: dict[Cell, int], keep_clear: Iterable[Cell] = (), variant: int = 0) -> Board | None:
+    def _compose(self, assign: dict[Cell, int], keep_clear: Iterable[Cell] = (), variant: int = 0,
+                 soft_clear: Iterable[Cell] = (), player: int = YELLOW) -> Board | None:
         """A legal board with ``assign``'s chips (0 = keep empty), supports under them,
         and filler chips far away so that the chip counts fit alternating play.
 
         Supports are red, then alternate colours, then yellow, until the position
         is one alternating play can reach; ``variant`` changes where fillers go.
         """
-        for support, most in ((RED, 3), (0, 1), (YELLOW, 1)):
-            for pairs in range(most + 1):
-                board = self._compose_once(assign, keep_clear, variant, support, pairs)
-                if board is not None:
-                    return board
+        keep_clear, soft_clear = list(keep_clear), list(soft_clear)
+        for clear in ([keep_clear + soft_clear, keep_clear] if soft_clear else [keep_clear]):
+            for support, most in ((RED, 3), (0, 1), (YELLOW, 1)):
+                for pairs in range(most + 1):
+                    board = self._compose_once(assign, clear, variant, support, pairs)
+                    if board is not None and not self._known_win(board, player):
+                        return board
         return None
 
     def _compose_once(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
@@ -217,7 +222,12 @@ class ConditionLearner:
                 if h >= rows or (h, c) in clear:
                     continue
                 dist = min((abs(c - b) for b in busy), default=3)
-                same = h >= 2 and grid[h - 1, c] == colour and grid[h - 2, c] == colour
+                run = 0
+                while run < h and grid[h - 1 - run, c] == colour:
+                    run += 1
+                if run >= 3:
+                    continue  # never stack four of a colour
+                same = run >= 2
                 key = (same, h, -min(dist, 3), c if variant % 2 == 0 else -c)
                 if best_key is None or key < best_key:
                     best, best_key = c, key
@@ -311,28 +321,40 @@ class ConditionLearner:
         can_w = "colour" in self.types and parts["W"]
         if not (can_t or can_w):
             return
-        chips = self._live_chips()
-        offsets = ([(0, 0)] if can_w else []) + (self._offsets(chips) if can_t else [])
-        empties = sorted(self.e_open | self.e_req)
-        for dr, dc in offsets:
+        live = self._live_chips()
+        ny = len(self.yellow)
+        # also the pattern without the red chips still in doubt: moving it where they would
+        # fall off the board (or need other supports) asks about them at the same time
+        sure = {p: v for p, v in live.items()
+                if v == YELLOW or self.vs.bit_status(ny + self.red.index(p)) == "in"}
+        plans = [(live, (0, 0))] if can_w else []
+        if can_t:
+            plans += [(live, t) for t in self._offsets(live)]
+            if len(sure) < len(live):
+                plans += [(sure, t) for t in self._offsets(sure) if t not in self._offsets(live)]
+        def moved(cells: Iterable[Cell], dr: int, dc: int) -> list[Cell]:
+            return [(r + dr, c + dc) for r, c in cells if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
+
+        for chips, (dr, dc) in plans:
             for swap in ((False, True) if can_w else (False,)):
                 if (dr, dc) == (0, 0) and not swap:
                     continue
                 assign = {}
                 for (r, c), v in chips.items():
                     assign[(r + dr, c + dc)] = (3 - v) if swap else v
-                clear = [(r + dr, c + dc) for r, c in empties
-                         if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
+                clear = moved(self.e_req, dr, dc)
                 if (dr, dc) != (0, 0):
                     clear += [p for p in self.yellow if p not in assign]
-                board = self._compose(assign, clear, variant)
+                board = self._compose(assign, clear, variant, soft_clear=moved(self.e_open, dr, dc),
+                                      player=RED if swap else YELLOW)
                 if board is None:
                     continue
                 kinds: tuple[str, ...] = ()
                 words = []
                 if (dr, dc) != (0, 0):
                     kinds += ("p1_translation",)
-                    words.append("I moved the whole pattern " + shift_words(dr, dc))
+                    what = "the whole pattern" if len(chips) == len(live) else "the pattern without its doubtful red chips"
+                    words.append(f"I moved {what} " + shift_words(dr, dc))
                 if swap:
                     kinds += ("colour",)
                     words.append("I swapped the colours (red now has yellow's chips)")
@@ -342,13 +364,12 @@ class ConditionLearner:
     def _count_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
         if "p1_count" not in self.types:
             return
-        clear = sorted(self.e_open | self.e_req)
         for i, p in enumerate(self.yellow):
             if self.vs.bit_status(i) != "open":
                 continue
             assign = self._demo_assign()
             assign[p] = RED
-            board = self._compose(assign, clear, variant)
+            board = self._compose(assign, sorted(self.e_req), variant, soft_clear=sorted(self.e_open))
             if board is not None:
                 yield self._question(("p1_count",), board, YELLOW,
                                      f"I changed the yellow chip at {cell_words([p])} into a red one",
@@ -366,7 +387,6 @@ class ConditionLearner:
             half = (len(open_red) + 1) // 2
             groups += [open_red[:half], open_red[half:]]
         groups += [[p] for p in open_red if len(open_red) > 2]
-        clear = sorted(self.e_open | self.e_req)
         seen = set()
         for group in groups:
             key = tuple(group)
@@ -383,7 +403,7 @@ class ConditionLearner:
                 else:
                     assign[(r, c)] = EMPTY
                     removed.append((r, c))
-            board = self._compose(assign, clear, variant)
+            board = self._compose(assign, sorted(self.e_req), variant, soft_clear=sorted(self.e_open))
             if board is None:
                 continue
             words = []
@@ -509,6 +529,8 @@ class ConditionLearner:
                             words.append(f"dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}"
                                          + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
                         text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
+                        if ("clean", xs, tuple(reds), (dr, dc)) in self._asked_forms:
+                            break
                         q = self._question(tuple(kinds), board, YELLOW, text, ("clean", xs, tuple(reds), (dr, dc)),
                                            shift=dc if dr == 0 else 0, empty_test=xs)
                         q.at = (dr, dc)
@@ -606,7 +628,11 @@ class ConditionLearner:
                 self._answer_empty_state(x, True)
             elif pure_empty and x:
                 self._answer_empty_state(x, False)
+            elif x:
+                self._joint.append(self._h1_log[-1])  # "no": the pattern failed, or a filled cell mattered
+                self._asked_forms.add(question.form)
             self._recompute()
+            self._resolve_joint()
         else:
             self._h1_log.append(("plain", question.board, question.player, (0, 0), frozenset(), yes))
             self._record(self._h1_log[-1])
@@ -628,6 +654,23 @@ class ConditionLearner:
             self.vs.miss += ~ans
         elif not (x - self.e_out):
             self.vs.miss += ans  # the filled cells are known not to matter: the pattern itself failed
+
+    def _resolve_joint(self) -> None:
+        """A combined "no" whose pattern part is now known to hold blames the filled cells."""
+        changed = True
+        while changed:
+            changed = False
+            for entry in list(self._joint):
+                _, board, player, at, x, _ = entry
+                if not (x - self.e_out):
+                    self._joint.remove(entry)  # _record now counts it against the pattern
+                    continue
+                ans, _ = self.vs.evaluate_at(board, player, sorted(self.e_req), at)
+                if not (self.vs.alive & ~ans).any():
+                    self._joint.remove(entry)
+                    self._answer_empty_state(x, False)
+                    self._recompute()
+                    changed = True
 
     def _recompute(self) -> None:
         """Re-read every earlier answer now that more empty cells are settled."""

@@ -101,11 +101,14 @@ class SimulatedTeacher:
         """"Can you please show me a way to win?": a clean board for the first true
         condition the learned rules do not cover, or None for "no other way to win".
 
-        Prefers a placement where red has no win and no other true condition is
+        Prefers a placement needing the fewest supporting chips (chosen at random
+        among those) where red has no win and no other true condition is
         satisfied, so the demonstration shows one condition only.
         """
         for cond, boards in self.uncovered(learned):
+            # a person shows a pattern where it needs the fewest supporting chips
             self.rng.shuffle(boards)
+            boards.sort(key=lambda b: b.count(YELLOW) + b.count(RED))
             others = RuleSet([c for c in self.truth.conditions if c is not cond], self.truth.rows, self.truth.columns)
             def clean(b: Board) -> bool:
                 return not self.truth.is_win(b, RED) and not others.is_win(b, YELLOW)
