@@ -164,6 +164,7 @@ class Engine:
             return
         pos = _Position(self, Board(self.rows, self.columns), YELLOW)
         self._start(60.0)
+        self.k.now()  # the clock read inside the search is an objmode call: load it too
         self.k.threats(self.T, 0, 0, 0)
         self.k.wins_other(self.T, 0, 0, 0, 0)
         self._deepen(pos, 2)
@@ -220,8 +221,9 @@ class Engine:
             self.cnt = [0, 0, 0]
             self.ctrl = [0.0]
         else:
-            self.tt = self.k.TT(np.zeros(n_tt, np.int64), np.zeros(n_tt, np.int64), np.zeros(n_tt, np.int8),
-                                np.zeros(n_tt, np.int16), np.zeros(n_tt, np.int8))
+            # np.full touches every page now, so the first timed search pays no page faults
+            self.tt = self.k.TT(np.full(n_tt, 0, np.int64), np.full(n_tt, 0, np.int64), np.full(n_tt, 0, np.int8),
+                                np.full(n_tt, 0, np.int16), np.full(n_tt, 0, np.int8))
             self.buf = np.zeros((self.cells + 2) * 2 * C, np.int64)
             self.cnt = np.zeros(3, np.int64)
             self.ctrl = np.zeros(1, np.float64)
@@ -249,7 +251,9 @@ class Engine:
         if not time_limit > 0:
             raise EngineError(f"time limit must be positive, got {time_limit}")
         t0 = time.perf_counter()
-        self.ctrl[0] = t0 + time_limit
+        # a small margin for the work done after the search stops (root bookkeeping, reason)
+        self.deadline = t0 + time_limit - min(0.03 * time_limit, 0.02)
+        self.ctrl[0] = self.deadline
         self.cnt[0] = self.cnt[1] = self.cnt[2] = 0
         return t0
 
@@ -427,7 +431,7 @@ class Engine:
                             round(time.perf_counter() - t0, 4))
         nodes = int(self.cnt[0])
         # the exact attempt ran out; the rest of the limit names a move by heuristic search
-        self.ctrl[0] = t0 + time_limit
+        self.ctrl[0] = self.deadline
         self.cnt[1] = 0
         found = self._deepen(pos, self.cells)
         col, v, d, exact = found if found is not None else (pos.legal[0], 0, 0, False)

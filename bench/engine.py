@@ -1,0 +1,248 @@
+"""Play-engine figures: correctness, speed, time limits, and match tables.
+
+Run: python bench/engine.py [--only verify,speed,time,match] [--games 100]
+                            [--match-time 2.0] [--levels paper,1,2,3,4,5,perfect]
+                            [--random-time 0.5] [--opponents paper,random] [--workers 2]
+
+verify  exact value, plies and best moves against the plain reference search
+        (engine_reference) on 5 x 4, 6 x 5 and 4 x 5 boards for every test
+        variant, and on standard 6 x 7 positions near the end.
+speed   nodes per second and time to the exact value of standard positions
+        with 12, 16, 20 and 24 moves played (positions from level-4 self-play
+        after two random moves). Each value is verified by re-solving every
+        child with a cold table: value == max over children of -child.
+time    how long `choose` takes against its time limit (levels 5 and perfect,
+        limits 0.25, 0.5, 1, 2 s, on opening positions that cannot be solved).
+match   each level against `paper` and against random play; ``--games`` games
+        each, alternating who starts, the first two moves random.
+"""
+from __future__ import annotations
+
+import argparse
+import random
+import statistics
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+
+from c4drake.board import RED, YELLOW, Board, other
+from c4drake.engine import Engine, _normal_level
+from c4drake.engine_reference import VARIANTS, reference_solve, variant
+from c4drake.rules import RuleSet, standard
+
+
+def random_positions(rules: RuleSet, count: int, played: int, rng: random.Random) -> list[tuple[Board, int]]:
+    out = []
+    while len(out) < count:
+        board, player, over = rules.new_board(), YELLOW, False
+        for _ in range(played):
+            board.drop(rng.choice(board.legal_moves()), player)
+            if rules.outcome_after_move(board) is not None:
+                over = True
+                break
+            player = other(player)
+        if not over:
+            out.append((board, player))
+    return out
+
+
+def verify() -> None:
+    print("== verify: engine vs plain reference search (value, plies, best moves)")
+    rng = random.Random(7)
+    cases = [(n, 5, 4, 20, 6) for n in VARIANTS] + [(n, 6, 5, 10, 14) for n in VARIANTS] + [
+        (n, 4, 5, 10, 4) for n in VARIANTS] + [("standard", 6, 7, 20, 28), ("capped", 6, 7, 10, 24)]
+    total = bad = 0
+    for name, rows, cols, count, played in cases:
+        rules = variant(name, rows, cols)
+        engine = Engine(rules)
+        t_ref = t_eng = 0.0
+        for board, player in random_positions(rules, count, played, rng):
+            t = time.perf_counter()
+            ref = reference_solve(rules, board, player)
+            t_ref += time.perf_counter() - t
+            t = time.perf_counter()
+            a = engine.solve(board, player, 60)
+            t_eng += time.perf_counter() - t
+            total += 1
+            if (a.value, a.plies, a.best_moves) != ref or not a.exact:
+                bad += 1
+                print(f"   MISMATCH {name} {rows}x{cols} {''.join(str(c) for _, c in board.history)}: {ref} vs {a}")
+        print(f"  {name:12s} {rows}x{cols} {count:3d} positions after {played:2d} moves:"
+              f" reference {t_ref:6.2f} s, engine {t_eng:5.2f} s")
+    print(f"  {total} positions, {bad} mismatches")
+
+
+def self_play_position(engine: Engine, played: int, rng: random.Random) -> tuple[Board, int] | None:
+    rules = engine.rules
+    board, player = rules.new_board(), YELLOW
+    for i in range(played):
+        if i < 2:
+            col = rng.choice(board.legal_moves())
+        else:
+            col = engine.choose(board, player, level=4, rng=rng).column
+        board.drop(col, player)
+        if rules.outcome_after_move(board) is not None:
+            return None
+        player = other(player)
+    return board, player
+
+
+def consistent(rules: RuleSet, board: Board, player: int, value: int, plies: int) -> bool:
+    """Re-derive the value from every child, each solved by a fresh engine."""
+    best = None
+    cells = rules.rows * rules.columns
+    n = sum(board.heights)
+    for c in board.legal_moves():
+        board.drop(c, player)
+        out = rules.outcome_after_move(board)
+        if out is not None:
+            s = 0 if out == 0 else (cells - n if out == player else -(cells - n))
+        else:
+            a = Engine(rules, tt_bits=18).solve(board, other(player), 120)
+            s = -(a.value * (cells + 1 - (n + 1 + a.plies))) if a.value else 0
+        board.undo()
+        best = s if best is None else max(best, s)
+    if best > 0:
+        return (value, plies) == (1, cells + 1 - best - n)
+    if best < 0:
+        return (value, plies) == (-1, cells + 1 + best - n)
+    return (value, plies) == (0, cells - n)
+
+
+def speed() -> None:
+    print("== speed: exact solving of standard 6 x 7 positions (cold table, one core)")
+    rules = standard()
+    engine = Engine(rules)
+    rng = random.Random(3)
+    for played in (24, 20, 16, 12):
+        times, rates, ok = [], [], 0
+        k = 0
+        while k < 8:
+            found = self_play_position(engine, played, rng)
+            if found is None:
+                continue
+            board, player = found
+            k += 1
+            engine.clear()
+            a = engine.solve(board, player, 60)
+            times.append(a.seconds)
+            rates.append(a.nodes / max(a.seconds, 1e-6))
+            good = a.exact and consistent(rules, board, player, a.value, a.plies)
+            ok += good
+            print(f"   {''.join(str(c) for _, c in board.history):24s} value {a.value:+d} in {a.plies:2d} plies,"
+                  f" best {a.best_moves}, {a.nodes:9d} nodes, {a.seconds:6.3f} s{'' if good else '  NOT VERIFIED'}")
+        print(f"  {played} moves played: median {statistics.median(times):.3f} s, max {max(times):.3f} s,"
+              f" {statistics.median(rates) / 1e6:.2f} M nodes/s median; verified {ok}/{k}")
+
+
+def time_limits() -> None:
+    print("== time: choose() wall time against its limit")
+    engine = Engine(standard())
+    rng = random.Random(5)
+    for level in (5, "perfect"):
+        for limit in (0.25, 0.5, 1.0, 2.0):
+            ratios = []
+            for _ in range(4):
+                board = Board()
+                for m in range(rng.randint(0, 4)):
+                    board.drop(rng.randint(2, 4), YELLOW if m % 2 == 0 else RED)
+                player = YELLOW if sum(board.heights) % 2 == 0 else RED
+                t = time.perf_counter()
+                engine.choose(board, player, level=level, time_limit=limit)
+                ratios.append((time.perf_counter() - t) / limit)
+            print(f"  level {str(level):7s} limit {limit:4.2f} s: wall/limit max {max(ratios):.3f},"
+                  f" mean {statistics.mean(ratios):.3f}")
+
+
+def play_match(args: tuple[str | int, str, int, int, float, int]) -> tuple[int, int, int, float, float, int]:
+    """Games of ``level`` against ``opponent`` ('paper' or 'random'): (wins, losses, draws,
+    mean seconds per move, max wall/limit, moves)."""
+    level, opponent, games, seed, limit, first = args
+    rules = standard()
+    engine = Engine(rules)
+    rng = random.Random(seed)
+    w = l_ = d = 0
+    secs, worst = [], 0.0
+    for g in range(games):
+        robot = YELLOW if (first + g) % 2 == 0 else RED
+        board, player, result = rules.new_board(), YELLOW, None
+        while result is None:
+            if sum(board.heights) < 2:
+                col = rng.choice(board.legal_moves())
+            elif player == robot:
+                t = time.perf_counter()
+                col = engine.choose(board, player, level=level, time_limit=limit, rng=rng).column
+                dt = time.perf_counter() - t
+                secs.append(dt)
+                worst = max(worst, dt / limit)
+            elif opponent == "random":
+                col = rng.choice(board.legal_moves())
+            else:
+                col = engine.choose(board, player, level="paper", rng=rng).column
+            board.drop(col, player)
+            result = rules.outcome_after_move(board)
+            player = other(player)
+        if result == 0:
+            d += 1
+        elif result == robot:
+            w += 1
+        else:
+            l_ += 1
+    return w, l_, d, statistics.mean(secs) if secs else 0.0, worst, len(secs)
+
+
+def match(levels: list[str | int], opponents: list[str], games: int, limit: float, random_limit: float,
+          workers: int) -> None:
+    print(f"== match: {games} games per cell, alternating colours, two random opening moves; levels 5 and"
+          f" perfect get {limit:g} s per move against paper, {random_limit:g} s against random")
+    jobs = []
+    for level in levels:
+        for opp in opponents:
+            lim = (limit if opp == "paper" else random_limit) if level in (5, "perfect") else 2.0
+            per = -(-games // workers)
+            for first in range(0, games, per):
+                jobs.append(((level, opp), (level, opp, min(per, games - first), 7919 * len(jobs) + 1, lim, first)))
+    results: dict[tuple, list] = {}
+    t0 = time.perf_counter()
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        for key, res in zip([k for k, _ in jobs], pool.map(play_match, [a for _, a in jobs])):
+            results.setdefault(key, []).append(res)
+    print(f"  {'level':8s}" + "".join(f"{'vs ' + o:>24s}" for o in opponents) + "   s/move  worst wall/limit")
+    for level in levels:
+        row, spm, worst = f"  {str(level):8s}", [], 0.0
+        for opp in opponents:
+            rs = results[(level, opp)]
+            w, l_, d = (sum(r[i] for r in rs) for i in range(3))
+            row += f"{f'W {w:3d} L {l_:3d} D {d:3d}':>24s}"
+            moves = sum(r[5] for r in rs)
+            spm.append(sum(r[3] * r[5] for r in rs) / max(moves, 1))
+            worst = max([worst] + [r[4] for r in rs])
+        print(row + f"   {max(spm):6.3f}  {worst:.3f}")
+    print(f"  ({time.perf_counter() - t0:.0f} s wall)")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--only", default="verify,speed,time,match")
+    ap.add_argument("--games", type=int, default=100)
+    ap.add_argument("--match-time", type=float, default=2.0)
+    ap.add_argument("--levels", default="paper,1,2,3,4,5,perfect")
+    ap.add_argument("--opponents", default="paper,random")
+    ap.add_argument("--random-time", type=float, default=0.5, help="seconds per move against random play")
+    ap.add_argument("--workers", type=int, default=1)
+    args = ap.parse_args()
+    parts = args.only.split(",")
+    if "verify" in parts:
+        verify()
+    if "speed" in parts:
+        speed()
+    if "time" in parts:
+        time_limits()
+    if "match" in parts:
+        levels = [_normal_level(x) for x in args.levels.split(",")]
+        match(levels, args.opponents.split(","), args.games, args.match_time, args.random_time, args.workers)
+    sys.stdout.flush()
+
+
+if __name__ == "__main__":
+    main()
