@@ -552,9 +552,10 @@ class ConditionLearner:
                     if self._known_win(q.board, q.player):
                         continue
                     ev = self._evaluate(q.board, q.player)
-                    # hypotheses whose answer depends on unsettled empty cells are kept either way
+                    # read as if the open empty cells do not matter (the prior); every answer is
+                    # read again whenever the empty cells' group tests settle more of them
                     gone_if_yes = alive & ~ev.low
-                    gone_if_no = alive & ev.high
+                    gone_if_no = alive & ev.low
                     if not gone_if_yes.any() or not gone_if_no.any():
                         continue
                     q.evaluation = ev
@@ -643,11 +644,12 @@ class ConditionLearner:
             self._reask = question
 
     def _record(self, entry: tuple) -> None:
-        """Count an answer against the hypotheses it rules out whatever the open empty cells need."""
+        """Count an answer against the hypotheses it contradicts, reading the empty cells
+        as currently known (required ones must be empty, open ones are taken not to matter)."""
         kind, board, player, at, x, yes = entry
         if kind == "plain":
             ev = self._evaluate(board, player)
-            self.vs.miss += ~ev.low if yes else ev.high
+            self.vs.miss += ~ev.low if yes else ev.low
             return
         ans, _ = self.vs.evaluate_at(board, player, sorted(self.e_req), at)
         if yes:
