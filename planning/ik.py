@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RigidTransform
 from pydrake.multibody.inverse_kinematics import InverseKinematics
-from pydrake.solvers import IpoptSolver, SnoptSolver
+from pydrake.solvers import IpoptSolver, SnoptSolver, SolverOptions
 
 from planning.model import RIGHT_UNTUCKED, PlanningModel
 
@@ -57,10 +57,7 @@ class TipTarget:
                                              # the phantom held chip is the feeder's real chip)
 
 
-def solve_tip(model: PlanningModel, target: TipTarget, seed: np.ndarray,
-              posture: np.ndarray = RIGHT_UNTUCKED, fallback: bool = True) -> IkSolution:
-    """Right-arm joints that put the cup tip on `target`, near `posture`
-    (SNOPT, then IPOPT when `fallback`)."""
+def _program(model: PlanningModel, target: TipTarget, posture: np.ndarray, with_distance: bool):
     plant = model.plant
     ik = InverseKinematics(plant, model.plant_context, with_joint_limits=True)
     q = ik.q()
@@ -69,19 +66,59 @@ def solve_tip(model: PlanningModel, target: TipTarget, seed: np.ndarray,
     ik.AddPositionConstraint(model.tip, np.zeros(3), plant.world_frame(), target.p_W - tol, target.p_W + tol)
     ik.AddAngleBetweenVectorsConstraint(plant.world_frame(), target.axis_W, model.tip, np.array([0.0, 0, 1]),
                                         0.0, AXIS_TOLERANCE)
-    if target.min_distance is not None:
+    if with_distance and target.min_distance is not None:
         ik.AddMinimumDistanceLowerBoundConstraint(target.min_distance, DISTANCE_INFLUENCE)
     prog.AddBoundingBoxConstraint(model.q_fixed, model.q_fixed, q[model.fixed_index])
     prog.AddQuadraticErrorCost(np.eye(len(posture)), posture, q[model.right_index])
-    prog.SetInitialGuess(q, model.full_q(seed))
-    t0 = time.perf_counter()
-    for solver in (SnoptSolver(), IpoptSolver()) if fallback else (SnoptSolver(),):
-        result = solver.Solve(prog)
+    return prog, q
+
+
+def _options() -> SolverOptions:
+    """Iteration caps: a solve that converges does so in a few dozen iterations; a
+    stalled one otherwise burns a second before giving up, and we have restarts."""
+    options = SolverOptions()
+    options.SetOption(SnoptSolver.id(), "Major iterations limit", 120)
+    options.SetOption(IpoptSolver.id(), "max_iter", 150)
+    return options
+
+
+def _solve(model: PlanningModel, prog, q, seed_q: np.ndarray, solvers) -> tuple[np.ndarray, str] | None:
+    prog.SetInitialGuess(q, model.full_q(seed_q))
+    for solver in solvers:
+        result = solver.Solve(prog, None, _options())
         if result.is_success():
-            q_all = result.GetSolution(q)
-            return IkSolution(q_all[model.right_index], solver.solver_id().name(),
-                              1e3 * (time.perf_counter() - t0))
-    raise IkError(f"no IK solution for {target.name} at {np.round(target.p_W, 4).tolist()}")
+            return result.GetSolution(q)[model.right_index], solver.solver_id().name()
+    return None
+
+
+def solve_tip(model: PlanningModel, target: TipTarget, seed: np.ndarray,
+              posture: np.ndarray = RIGHT_UNTUCKED, fallback: bool = True) -> IkSolution:
+    """Right-arm joints that put the cup tip on `target`, near `posture`.
+
+    SNOPT from `seed`. A start far from any
+    solution (arm tangled in the obstacles, joints near their limits) can stall
+    a local solver (about 5% of uniformly random starts did), so when the
+    direct solve fails: a solve without the distance constraint untangles the
+    arm and seeds the full problem; failing that, the start moves halfway and
+    then all the way to `posture` (a homotopy from wherever the arm is); IPOPT
+    is the last resort. Without `fallback`, only the direct SNOPT solve."""
+    t0 = time.perf_counter()
+    snopt, ipopt = (SnoptSolver(),), (IpoptSolver(),)
+    full, q = _program(model, target, posture, with_distance=True)
+    found = _solve(model, full, q, seed, snopt)
+    if fallback:
+        free = _program(model, target, posture, with_distance=False) if target.min_distance is not None else None
+        for start in (np.asarray(seed), 0.5 * (np.asarray(seed) + posture), np.asarray(posture)):
+            if found is not None:
+                break
+            untangled = _solve(model, free[0], free[1], start, snopt) if free is not None else None
+            found = _solve(model, full, q, untangled[0] if untangled is not None else start, snopt)
+        for start in (seed, posture):
+            if found is None:
+                found = _solve(model, full, q, start, ipopt)
+    if found is None:
+        raise IkError(f"no IK solution for {target.name} at {np.round(target.p_W, 4).tolist()}")
+    return IkSolution(found[0], found[1], 1e3 * (time.perf_counter() - t0))
 
 
 def _up(X: RigidTransform) -> np.ndarray:

@@ -19,11 +19,13 @@ from planning.ik import ColumnPoses
 from planning.model import PlanningModel
 
 VELOCITY_FRACTION = 0.9     # of each joint's published velocity limit
-ACCELERATION_LIMIT = 8.0    # rad/s^2, every joint
+ACCELERATION_LIMIT = 12.0   # rad/s^2, every joint
 MIN_SEGMENT_S = 0.12
 DWELL_S = 0.04              # rest at pick and release so the suction acts on a still arm
 SAMPLE_S = 0.01
 CHECK_CLEARANCE = 0.01      # m, required away from the pick and the release
+VIA_POINTS = ("lift", "hover", "retreat")
+BLEND_FRACTIONS = (0.8, 0.4, 0.0)   # overlap of consecutive segments at via points, tried in turn
 
 
 @dataclass(frozen=True)
@@ -89,48 +91,116 @@ def move_waypoints(poses: ColumnPoses) -> list[Waypoint]:
     ]
 
 
-def plan_move(model: PlanningModel, poses: ColumnPoses) -> MovePlan:
-    """Times the waypoints into one trajectory and checks it (see `check_move`)."""
-    points = move_waypoints(poses)
-    t = 0.0
-    knots: list[tuple[float, np.ndarray, np.ndarray]] = [(0.0, points[0].q, np.zeros(len(points[0].q)))]
-    segments = []
-    arrival: dict[str, float] = {}
-    for a, b in zip(points, points[1:]):
-        if a.name + "_dwell" == b.name:
-            seg = [(0.0, a.q, 0 * a.q), (DWELL_S, b.q, 0 * b.q)]
-        else:
-            seg = segment_knots(a.q, b.q, model.velocity_limits)
-        knots += [(t + dt, q, v) for dt, q, v in seg[1:]]
-        segments.append((f"{a.name}->{b.name}", t, t + seg[-1][0], a.contact or b.contact))
-        t += seg[-1][0]
-        arrival.setdefault(b.name, t)
-    traj = PiecewisePolynomial.CubicHermite(np.array([k[0] for k in knots]), np.column_stack([k[1] for k in knots]),
+def _segment(a: Waypoint, b: Waypoint, velocity_limits: np.ndarray) -> PiecewisePolynomial:
+    knots = ([(0.0, a.q, 0 * a.q), (DWELL_S, b.q, 0 * b.q)] if a.name + "_dwell" == b.name
+             else segment_knots(a.q, b.q, velocity_limits))
+    return PiecewisePolynomial.CubicHermite(np.array([k[0] for k in knots]), np.column_stack([k[1] for k in knots]),
                                             np.column_stack([k[2] for k in knots]))
-    plan = MovePlan(poses.column, traj, grasp_time=arrival["pick_dwell"], release_time=arrival["release_dwell"],
-                    segments=segments)
-    plan.report = check_move(model, plan)
+
+
+def _ramp_times(seg: PiecewisePolynomial) -> tuple[float, float]:
+    """(acceleration time at the start, deceleration time at the end) of a rest-to-rest segment."""
+    breaks = seg.get_segment_times()
+    return breaks[1] - breaks[0], breaks[-1] - breaks[-2]
+
+
+def _superpose(segments: list[PiecewisePolynomial], starts: list[float], q0: np.ndarray) -> PiecewisePolynomial:
+    """q(t) = q0 + the sum of every segment's displacement so far.
+
+    Between the union of all segments' (shifted) breaks each displacement is
+    a polynomial of degree <= 2, so a cubic Hermite through exact values and
+    velocities at those breaks reproduces the sum exactly."""
+    breaks = sorted({round(t0 + t, 12) for seg, t0 in zip(segments, starts) for t in seg.get_segment_times()})
+    values, slopes = [], []
+    for t in breaks:
+        q, v = np.array(q0, dtype=float), np.zeros(len(q0))
+        for seg, t0 in zip(segments, starts):
+            local = min(max(t - t0, 0.0), seg.end_time())
+            q += seg.value(local).ravel() - seg.value(0.0).ravel()
+            if 0.0 < t - t0 < seg.end_time():
+                v += seg.EvalDerivative(local, 1).ravel()
+        values.append(q)
+        slopes.append(v)
+    return PiecewisePolynomial.CubicHermite(np.array(breaks), np.column_stack(values), np.column_stack(slopes))
+
+
+def _schedule(points: list[Waypoint], segments: list[PiecewisePolynomial], blends: dict[int, float]) -> list[float]:
+    """Start time of each segment; segment i+1 starts `blends[i]` of the shorter of
+    segment i's deceleration and its own acceleration before segment i ends."""
+    starts = [0.0]
+    for i in range(len(segments) - 1):
+        decel = _ramp_times(segments[i])[1]
+        accel = _ramp_times(segments[i + 1])[0]
+        starts.append(starts[-1] + segments[i].end_time() - blends.get(i, 0.0) * min(decel, accel))
+    return starts
+
+
+def plan_move(model: PlanningModel, poses: ColumnPoses) -> MovePlan:
+    """Times the waypoints into one trajectory and checks it (see `check_move`).
+
+    The arm stops at home, the pick and the release; at the via points (lift,
+    hover, retreat) the next segment starts while the last one is still slowing
+    down, which cuts the corner a little and saves time. A blend is kept only if
+    the checked trajectory stays within the speed limits and clearances;
+    otherwise it is halved and finally dropped."""
+    points = move_waypoints(poses)
+    segments = [_segment(a, b, model.velocity_limits) for a, b in zip(points, points[1:])]
+    via = [i for i, p in enumerate(points[1:-1]) if p.name in VIA_POINTS]
+    plan = None
+    for fraction in BLEND_FRACTIONS:
+        blends = {i: fraction for i in via}
+        starts = _schedule(points, segments, blends)
+        traj = _superpose(segments, starts, points[0].q)
+        names = []
+        for i, (a, b) in enumerate(zip(points, points[1:])):
+            names.append((f"{a.name}->{b.name}", starts[i], starts[i] + segments[i].end_time(),
+                          a.contact or b.contact))
+        arrival = {b.name: starts[i] + segments[i].end_time() for i, b in reversed(list(enumerate(points[1:])))}
+        plan = MovePlan(poses.column, traj, grasp_time=arrival["pick_dwell"],
+                        release_time=arrival["release_dwell"], segments=names)
+        plan.report = check_move(model, plan)
+        plan.report["blend_fraction"] = fraction
+        if plan.report["peak_speed_ratio"] <= 1.0 and plan.report["collision_free"]:
+            break
     return plan
+
+
+def contact_windows(segments: list[tuple[str, float, float, bool]]) -> list[tuple[float, float]]:
+    """Closed time intervals when only pick/release (contact) segments are under way."""
+    out = []
+    for i, (_, t0, t1, contact) in enumerate(segments):
+        if not contact:
+            continue
+        lo = max([t0] + [s[2] for s in segments[:i] if not s[3]])
+        hi = min([t1] + [s[1] for s in segments[i + 1:] if not s[3]])
+        if hi <= lo:
+            continue
+        if out and lo <= out[-1][1] + 1e-12:
+            out[-1] = (out[-1][0], max(out[-1][1], hi))
+        else:
+            out.append((lo, hi))
+    return out
 
 
 def check_move(model: PlanningModel, plan: MovePlan) -> dict:
     """Samples the trajectory: joint-limit margin, peak speed ratio, and the
     minimum clearance away from contact (pick/release) and during contact."""
     traj = plan.trajectory
-    vel = traj.derivative(1)
     free_min = {"board": np.inf, "table": np.inf, "feeder": np.inf, "self": np.inf}
     contact_min = dict(free_min)
     limit_margin = np.inf
-    speed_ratio = 0.0
-    for name, t0, t1, contact in plan.segments:
-        n = max(2, int(np.ceil((t1 - t0) / SAMPLE_S)) + 1)
-        for t in np.linspace(t0, t1, n):
-            q = traj.value(t).ravel()
-            limit_margin = min(limit_margin, float(np.min(q - model.lower)), float(np.min(model.upper - q)))
-            speed_ratio = max(speed_ratio, float(np.max(np.abs(vel.value(t).ravel()) / model.velocity_limits)))
-            target = contact_min if contact else free_min
-            for k, d in model.clearances(q).items():
-                target[k] = min(target[k], d)
+    # Velocity is piecewise linear in time: its extremes are at the breaks.
+    speed_ratio = max(float(np.max(np.abs(traj.EvalDerivative(t, 1).ravel()) / model.velocity_limits))
+                      for t in traj.get_segment_times())
+    windows = contact_windows(plan.segments)
+    edges = [t for w in windows for t in w]
+    times = np.union1d(np.linspace(0, traj.end_time(), int(np.ceil(traj.end_time() / SAMPLE_S)) + 1), edges)
+    for t in times:
+        q = traj.value(t).ravel()
+        limit_margin = min(limit_margin, float(np.min(q - model.lower)), float(np.min(model.upper - q)))
+        target = contact_min if any(lo <= t <= hi for lo, hi in windows) else free_min
+        for k, d in model.clearances(q).items():
+            target[k] = min(target[k], d)
     free_clearance = min(free_min["board"], free_min["table"], free_min["feeder"])
     contact_clearance = min(contact_min["board"], contact_min["table"])
     return {
