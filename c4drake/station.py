@@ -115,6 +115,8 @@ class BoardGeometry:
     def face_corners(self, view: str = "robot") -> np.ndarray:
         """(4, 3) board-frame corners of the face `view` sees, person's order:
         top-left, top-right, bottom-right, bottom-left (left = column 0 side, -y)."""
+        if view not in ("robot", "person"):
+            raise StationError(f"unknown view {view!r}; use person or robot")
         return self.face_corners_B["back" if view == "robot" else "front"].copy()
 
     def face_corners_W(self, view: str = "robot") -> np.ndarray:
@@ -312,8 +314,12 @@ class Station:
                 self._place(pc, chip, chip.parking, lock=True)
         self._refresh_filters(root_context)
 
-    def lock_settled(self, root_context: Context, speed: float = 0.003, spin: float = 0.3) -> list[int]:
-        """Lock every free, unheld chip that is (nearly) at rest; returns their indices."""
+    def lock_settled(self, root_context: Context, speed: float = 0.03, spin: float = 3.0) -> list[int]:
+        """Lock every free, unheld chip that is (nearly) at rest; returns their indices.
+
+        The thresholds sit above the contact chatter (about 1 cm/s, 1-2 rad/s) of resting chips;
+        `settle` (position-based) is the surer test before calling this.
+        """
         pc = self.plant_context(root_context)
         locked = []
         for chip in self.chips:
@@ -424,7 +430,7 @@ def _parking_pose(k: int) -> RigidTransform:
     return RigidTransform([0.55 + 0.05 * (j // 7), -0.45 + 0.06 * (j % 7), 0.30 + 0.06 * layer])
 
 
-def _shape_size(inspector: Any, plant: MultibodyPlant, body: Any, name: str) -> tuple[Any, RigidTransform]:
+def _collision_shape(inspector: Any, plant: MultibodyPlant, body: Any, name: str) -> tuple[Any, RigidTransform]:
     for gid in plant.GetCollisionGeometriesForBody(body):
         if inspector.GetName(gid).endswith(name):
             return inspector.GetShape(gid), inspector.GetPoseInFrame(gid)
@@ -450,9 +456,9 @@ def _read_geometry(plant: MultibodyPlant, scene_graph: Any, board: ModelInstance
         corners[side] = np.array([plant.GetFrameByName(f"{side}_face_{n}", board).GetFixedPoseInBodyFrame()
                                   .translation() for n in ("top_left", "top_right", "bottom_right", "bottom_left")])
     inspector = scene_graph.model_inspector()
-    chip_shape, _ = _shape_size(inspector, plant, chip_body, "collision")
-    front, X_front = _shape_size(inspector, plant, base, "front_wall")
-    back, X_back = _shape_size(inspector, plant, base, "back_wall")
+    chip_shape, _ = _collision_shape(inspector, plant, chip_body, "collision")
+    front, X_front = _collision_shape(inspector, plant, base, "front_wall")
+    back, X_back = _collision_shape(inspector, plant, base, "back_wall")
     gap = (X_front.translation()[0] - front.width() / 2) - (X_back.translation()[0] + back.width() / 2)
     return BoardGeometry(
         rows=rows, columns=columns,
@@ -492,14 +498,14 @@ def _load_scene(plant: MultibodyPlant, with_robot: bool, board_pose: RigidTransf
     directives.directives = kept
     ProcessModelDirectives(directives, plant, parser)
     if spare_chips:
-        parser_add(plant, "spare_chips.sdf")
+        _add_model_file(plant, "spare_chips.sdf")
     board = plant.GetModelInstanceByName("board")
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("board_base", board),
                      board_pose if board_pose is not None else nominal_board)
     return board
 
 
-def parser_add(plant: MultibodyPlant, sdf_name: str) -> ModelInstanceIndex:
+def _add_model_file(plant: MultibodyPlant, sdf_name: str) -> ModelInstanceIndex:
     """Add one model file of models/connect_four/ to the plant."""
     parser = Parser(plant)
     parser.package_map().AddPackageXml(str(models_dir() / "package.xml"))
@@ -533,7 +539,7 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
     board = _load_scene(plant, with_robot, board_pose, spare_chips)
     box = None
     if occluder:
-        box = plant.GetBodyByName("occluder", parser_add(plant, "occluder.sdf"))
+        box = plant.GetBodyByName("occluder", _add_model_file(plant, "occluder.sdf"))
     baxter = plant.GetModelInstanceByName("baxter") if with_robot else None
     suction_body, X_CupTip = None, None
     if baxter is not None:
@@ -556,7 +562,7 @@ def build_station(*, with_robot: bool = True, meshcat: Any = None, time_step: fl
     for p, body in bodies:
         if suction_body is not None:
             if chip_t is None:
-                shape, _ = _shape_size(scene_graph.model_inspector(), plant, body, "collision")
+                shape, _ = _collision_shape(scene_graph.model_inspector(), plant, body, "collision")
                 chip_t = shape.length()
             X_AP = X_CupTip @ RigidTransform([0, 0, chip_t / 2 + SUCTION_CLEARANCE])
             constraint_ids.append(plant.AddWeldConstraint(suction_body, X_AP, body, RigidTransform()))

@@ -105,7 +105,13 @@ def test_random_thirty_move_game_lands_every_chip_in_its_cell(station):
         assert abs(axis @ g.X_WB.rotation().col(0)) > 0.99
         grid[r, c] = ch.colour
     assert np.array_equal(grid, expected.grid)
-    assert sum(not station.is_parked(ctx, ch.index) for ch in station.chips) == 30
+    in_play = [ch.index for ch in station.chips if not station.is_parked(ctx, ch.index)]
+    assert len(in_play) == 30
+    # Freed again, the stacks must still stand (their contacts come back), then lock again.
+    station.unlock_chips(ctx, in_play)
+    station.settle(sim, in_play, max_time=1.0)
+    assert sorted(station.lock_settled(ctx)) == sorted(in_play)
+    assert np.array_equal(station.read_board(ctx).grid, expected.grid)
 
 
 def test_moved_board_moves_its_frames_and_drops_follow():
