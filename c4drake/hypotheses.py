@@ -175,7 +175,7 @@ class VersionSpace:
 
     def evaluate_at(self, board: Board, player: int, empty: list[Cell], at: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
         """For a board showing the pattern moved by ``at``: (answer[T, W, S] counting only
-        that placement, spurious[S]: the chips match at some other offset)."""
+        that placement, spurious[T, S]: the chips match at another offset class T allows)."""
         M = self._match_masks(board, player, empty)
         i, j = at[0] + self.rows - 1, at[1] + self.columns - 1
         if not (0 <= i < M.shape[0] and 0 <= j < M.shape[1]):
@@ -183,7 +183,12 @@ class VersionSpace:
         here = self._subsets_of_any(M[i:i + 1, j:j + 1])
         rest = M.copy()
         rest[i, j] = 0
-        spurious = self._subsets_of_any(rest)
+        o_r, o_c = self.rows - 1, self.columns - 1
+        # spurious[T, S]: the chips also match at another offset that class T allows
+        spurious = np.stack([self._subsets_of_any(rest[o_r:o_r + 1, o_c:o_c + 1]),
+                             self._subsets_of_any(rest[o_r:o_r + 1, :]),
+                             self._subsets_of_any(rest[:, o_c:o_c + 1]),
+                             self._subsets_of_any(rest)])
         in_class = np.array([at == (0, 0), at[0] == 0, at[1] == 0, True])
         yes_t = in_class[:, None] & here[None, :]
         ans = np.zeros((4, 2, len(self.S)), dtype=bool)

@@ -80,6 +80,7 @@ class Question:
     empty_test: frozenset = field(default=frozenset(), repr=False)
     at: tuple[int, int] = field(default=(0, 0), repr=False)
     base: Any = field(default=None, repr=False, compare=False)
+    expected: bool | None = field(default=None, repr=False, compare=False)
 
 
 @dataclass
@@ -481,7 +482,7 @@ class ConditionLearner:
         e_req = sorted(self.e_req)
         # a hypothesis that matches inside the pattern itself spoils every such board: skip
         _, inside = self.vs.evaluate_at(self._compose_plain(chips), YELLOW, e_req, (0, 0))
-        if (inside[None, None, :] & alive).any():
+        if (inside[:, None, :] & alive).any():
             return
         for x in tests[:4]:
             for reds in ([open_red, []] if open_red else [[]]):
@@ -511,7 +512,7 @@ class ConditionLearner:
                         if board is None or self._known_win(board, YELLOW):
                             continue
                         ans, spurious = self.vs.evaluate_at(board, YELLOW, e_req, (dr, dc))
-                        if (spurious[None, None, :] & alive).any():
+                        if (spurious[:, None, :] & alive).any():
                             continue
                         kinds: list[str] = []
                         words = []
@@ -545,6 +546,12 @@ class ConditionLearner:
         total = self.vs.mass(alive)
         variants = (0, 1) if self._reask is not None else (0,)
         order = 0
+        ymask = 0
+        for i in range(len(self.yellow)):
+            if self.vs.bit_status(i) != "out":
+                ymask |= 1 << i
+        full_yellow = alive & ((self.vs.S & ymask) == ymask)[None, None, :]
+        guess = self.vs.pick(general=True)
         for variant in variants:
             for gen in (self._translation_candidates, self._red_candidates, self._count_candidates):
                 for q, _ in gen(variant):
@@ -559,6 +566,7 @@ class ConditionLearner:
                     if not gone_if_yes.any() or not gone_if_no.any():
                         continue
                     q.evaluation = ev
+                    q.expected = bool(ev.low[guess])
                     chips = q.board.count(YELLOW) + q.board.count(RED)
                     split = min(self.vs.mass(gone_if_yes), self.vs.mass(gone_if_no)) / total
                     if self._reask is not None:
@@ -568,6 +576,8 @@ class ConditionLearner:
                         klass = 4
                     else:  # the paper's order: P1 (placement and colour, then count), P2, either
                         klass = {"p1_translation": 1, "colour": 1, "p1_count": 2}.get(q.kind, 3)
+                        if klass == 1 and not ((full_yellow & gone_if_yes).any() and (full_yellow & gone_if_no).any()):
+                            klass = 3  # it only settles placements of part of the pattern: count first
                     out.append(_Candidate((klass, -round(split, 9), chips, order), q))
         if self._reask is None or not out:
             for q, at, x, _ in self._clean_candidates():
@@ -637,7 +647,11 @@ class ConditionLearner:
         else:
             self._h1_log.append(("plain", question.board, question.player, (0, 0), frozenset(), yes))
             self._record(self._h1_log[-1])
+        reasked = self._reask is not None
         self._reask = None
+        if yes and question.expected is False and not reasked:
+            # a surprising "yes" may come from another way to win on that board: check it
+            self._reask = question
         if self.vs.min_miss() > before:
             # this answer contradicts every remaining hypothesis: ask it again another way
             self.contradictions += 1
