@@ -14,6 +14,7 @@ from typing import Sequence
 # (module, attribute) pairs; each provides add_parser(subparsers) that sets `func`.
 COMMANDS: list[tuple[str, str]] = [
     ("c4drake.cli_rules", "add_parser"),
+    ("c4drake.cli_learn", "add_parser"),
     ("c4drake.cli_engine", "add_parser"),
     ("c4drake.cli_dialogue", "add_parser"),
     ("c4drake.cli_scene", "add_parser"),

@@ -25,6 +25,7 @@ the teacher has no other way.
 """
 from __future__ import annotations
 
+import random
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, NamedTuple, Sequence
 
@@ -174,7 +175,8 @@ class ConditionLearner:
 
     # -- board composition ------------------------------------------------------------
     def _compose(self, assign: dict[Cell, int], keep_clear: Iterable[Cell] = (), variant: int = 0,
-                 soft_clear: Iterable[Cell] = (), player: int = YELLOW) -> Board | None:
+                 soft_clear: Iterable[Cell] = (), player: int = YELLOW,
+                 accept: Callable[[Board], bool] | None = None, tries: int = 0) -> Board | None:
         """A legal board with ``assign``'s chips (0 = keep empty), supports under them,
         and filler chips far away so that the chip counts fit alternating play.
 
@@ -182,16 +184,26 @@ class ConditionLearner:
         is one alternating play can reach; ``variant`` changes where fillers go.
         """
         keep_clear, soft_clear = list(keep_clear), list(soft_clear)
+
+        def good(board: Board | None) -> bool:
+            return board is not None and not self._known_win(board, player) and (accept is None or accept(board))
+
         for clear in ([keep_clear + soft_clear, keep_clear] if soft_clear else [keep_clear]):
             for support, most in ((RED, 3), (0, 1), (YELLOW, 1)):
                 for pairs in range(most + 1):
                     board = self._compose_once(assign, clear, variant, support, pairs)
-                    if board is not None and not self._known_win(board, player):
+                    if good(board):
                         return board
+        # random supports and fillers (seeded by the request, so sessions replay exactly)
+        rng = random.Random(hash((tuple(sorted(assign.items())), variant)) & 0xFFFFFFFF)
+        for _ in range(tries):
+            board = self._compose_once(assign, keep_clear, variant, -1, rng.randint(0, 2), rng)
+            if good(board):
+                return board
         return None
 
     def _compose_once(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
-                      support: int, pairs: int) -> Board | None:
+                      support: int, pairs: int, rng: random.Random | None = None) -> Board | None:
         rows, cols = self.rows, self.columns
         fixed: dict[Cell, int] = {}
         for (r, c), v in assign.items():
@@ -204,7 +216,10 @@ class ConditionLearner:
             for r in range(top):
                 v = fixed.get((r, c))
                 if v is None:
-                    fixed[(r, c)] = support or (YELLOW if k % 2 == 0 else RED)
+                    if support < 0 and rng is not None:
+                        fixed[(r, c)] = rng.choice((YELLOW, RED))
+                    else:
+                        fixed[(r, c)] = support or (YELLOW if k % 2 == 0 else RED)
                     k += 1
                 elif v == EMPTY:
                     return None
@@ -229,7 +244,10 @@ class ConditionLearner:
                 if run >= 3:
                     continue  # never stack four of a colour
                 same = run >= 2
-                key = (same, h, -min(dist, 3), c if variant % 2 == 0 else -c)
+                if rng is not None:
+                    key = (same, h + 3 * rng.random(), -min(dist, 3), c)
+                else:
+                    key = (same, h, -min(dist, 3), c if variant % 2 == 0 else -c)
                 if best_key is None or key < best_key:
                     best, best_key = c, key
             if best is None:
@@ -508,11 +526,12 @@ class ConditionLearner:
                         clear = [(r + dr, c + dc) for r, c in (self.e_open - fill) | self.e_req]
                         if (dr, dc) != (0, 0):
                             clear += [p for p in self.yellow if p not in assign]
-                        board = self._compose(assign, clear, 0)
-                        if board is None or self._known_win(board, YELLOW):
-                            continue
-                        ans, spurious = self.vs.evaluate_at(board, YELLOW, e_req, (dr, dc))
-                        if (spurious[:, None, :] & alive).any():
+                        def clean(b: Board, at: tuple[int, int] = (dr, dc)) -> bool:
+                            _, sp = self.vs.evaluate_at(b, YELLOW, e_req, at)
+                            return not (sp[:, None, :] & alive).any()
+
+                        board = self._compose(assign, clear, 0, accept=clean, tries=12 if v == 3 else 0)
+                        if board is None:
                             continue
                         kinds: list[str] = []
                         words = []

@@ -1,0 +1,112 @@
+"""`c4drake teach` and `c4drake experiment`: learning sessions and the paper's experiments.
+
+`teach` runs a whole session against a simulated teacher holding a true rule
+file and writes what the robot learned; `experiment variants|ablation` repeat
+the paper's learning experiments (the `standard` one lives in
+``c4drake.experiment_standard`` and is added here when present).
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import json
+import sys
+from pathlib import Path
+
+from .rules import RuleSet
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
+
+
+def _noise(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}") from None
+    if not 0.0 <= value < 0.5:
+        raise argparse.ArgumentTypeError(f"noise must be in [0, 0.5), got {value}")
+    return value
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("teach", help="a whole teaching session against a simulated teacher holding TRUTH",
+                       description="Pre-win questions, demonstrations, yes/no questions and the stated-back "
+                                   "check against a simulated teacher; writes the learned rules.")
+    p.add_argument("--truth", required=True, type=Path, help="the teacher's true rules file")
+    p.add_argument("--out", required=True, type=Path, help="where to write the learned rules file")
+    p.add_argument("--seed", type=int, default=0, help="teacher's random seed (default 0)")
+    p.add_argument("--budget", type=_positive, default=15, help="most questions per condition (default 15)")
+    p.add_argument("--noise", type=_noise, default=0.0, help="chance the teacher answers a question wrongly")
+    p.add_argument("--report", type=Path, help="write a JSON report of the session here")
+    p.add_argument("--quiet", action="store_true", help="do not print the transcript")
+    p.set_defaults(func=_teach)
+
+    e = sub.add_parser("experiment", help="the paper's experiments (variants, ablation, standard)")
+    es = e.add_subparsers(dest="experiment", metavar="EXPERIMENT")
+    v = es.add_parser("variants", help="random patterns taught from one demonstration, then random games")
+    v.add_argument("--patterns", type=_positive, default=50, help="random patterns (default 50)")
+    v.add_argument("--games", type=_positive, default=10, help="random games per pattern (default 10)")
+    v.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    v.add_argument("--json", action="store_true", help="print one JSON object")
+    v.set_defaults(func=_variants)
+    a = es.add_parser("ablation", help="detection accuracy with each question type removed (paper's Table)")
+    a.add_argument("--games", type=_positive, default=30, help="random games per cell (default 30)")
+    a.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    a.add_argument("--json", action="store_true", help="print one JSON object")
+    a.set_defaults(func=_ablation)
+    try:
+        standard_mod = importlib.import_module("c4drake.experiment_standard")
+    except ImportError:
+        standard_mod = None
+    if standard_mod is not None and hasattr(standard_mod, "add_parser"):
+        standard_mod.add_parser(es)
+    e.set_defaults(func=lambda args: (e.print_help(), 0)[1])
+
+
+def _teach(args: argparse.Namespace) -> int:
+    from .learner import teach
+    from .teacher import SimulatedTeacher
+
+    truth = RuleSet.load(args.truth)
+    teacher = SimulatedTeacher(truth, seed=args.seed, noise=args.noise)
+    log = None if args.quiet else (lambda line: print(line, flush=True))
+    rules, report = teach(teacher, budget=args.budget, log=log)
+    rules.extra["learned_from"] = f"simulated teacher holding {args.truth.name}, seed {args.seed}"
+    rules.save(args.out)
+    summary = {"conditions": [{"name": c["name"], "questions": c["questions"]} for c in report["conditions"]],
+               "questions_total": report["questions_total"]}
+    if args.report:
+        full = dict(report)
+        full["details"] = report["conditions"]
+        full.update(summary)
+        full["noise"] = args.noise
+        full["teacher_flipped"] = teacher.flipped
+        args.report.parent.mkdir(parents=True, exist_ok=True)
+        args.report.write_text(json.dumps(full, indent=1) + "\n")
+    print(f"learned {len(rules.conditions)} condition(s) with {report['questions_total']} questions; "
+          f"wrote {args.out}", file=sys.stderr if not args.quiet else sys.stdout)
+    return 0
+
+
+def _variants(args: argparse.Namespace) -> int:
+    from .experiments import dumps, format_variants, run_variants
+
+    res = run_variants(args.patterns, args.games, args.seed)
+    print(dumps(res) if args.json else format_variants(res))
+    return 0
+
+
+def _ablation(args: argparse.Namespace) -> int:
+    from .experiments import dumps, format_ablation, run_ablation
+
+    res = run_ablation(args.games, args.seed)
+    print(dumps(res) if args.json else format_ablation(res))
+    return 0
