@@ -22,14 +22,19 @@ class GameError(RuntimeError):
     """The game could not go on (a robot move that the camera could not confirm)."""
 
 
-def engine_chooser(rules: RuleSet, level: str | int = 3, time_limit: float = 0.5) -> Chooser:
-    """The play engine as a chooser (imported lazily: it compiles its kernel on first use)."""
+def engine_chooser(rules: RuleSet, level: str | int = 3, time_limit: float = 0.5, seed: int | None = 0) -> Chooser:
+    """The play engine as a chooser (imported lazily: it compiles its kernel on first use).
+
+    `seed` makes the engine's move noise reproducible (None: a fresh game each time)."""
+    import random
+
     from c4drake.engine import Engine
 
     engine = Engine(rules)
+    rng = random.Random(seed) if seed is not None else None
 
     def choose(board: Board, player: int) -> int:
-        return int(engine.choose(board, player, level=level, time_limit=time_limit).column)
+        return int(engine.choose(board, player, level=level, time_limit=time_limit, rng=rng).column)
 
     return choose
 
@@ -45,6 +50,29 @@ def scripted_chooser(columns: Sequence[int]) -> Chooser:
             if board.can_drop(c):
                 return c
         return board.legal_moves()[0]
+
+    return choose
+
+
+def blocking_chooser(rules: RuleSet, columns: Sequence[int]) -> Chooser:
+    """A simple opponent: wins at once when it can, blocks the other side's
+    immediate win, otherwise plays like `scripted_chooser(columns)`."""
+    scripted = scripted_chooser(columns)
+
+    def winning_drop(board: Board, player: int) -> int | None:
+        for c in board.legal_moves():
+            trial = board.copy()
+            trial.drop(c, player)
+            if rules.is_win(trial, player):
+                return c
+        return None
+
+    def choose(board: Board, player: int) -> int:
+        for who in (player, other(player)):
+            c = winning_drop(board, who)
+            if c is not None:
+                return c
+        return scripted(board, player)
 
     return choose
 

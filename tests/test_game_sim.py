@@ -1,0 +1,85 @@
+"""Whole games in the Drake simulation: the robot (engine) plays by its arm
+against a scripted opponent, the camera reads the board after every move, and
+the announced outcome is checked against the rules on the move list."""
+from __future__ import annotations
+
+import json
+
+import pytest
+from pydrake.math import RigidTransform
+
+from c4drake.board import YELLOW
+from c4drake.game_runner import blocking_chooser, engine_chooser, play_game
+from c4drake.robot import Robot
+from c4drake.rules import RuleSet, play_outcome, standard
+from planning.planner import ColumnPlanner
+
+# A learned variant: three in a column wins, or four in a row (and nothing else).
+VARIANT = {
+    "format": "c4drake.rules/1",
+    "board": {"rows": 6, "columns": 7},
+    "conditions": [
+        {"name": "column of three", "winners": [1, 2], "anchors": "any",
+         "cells": [[0, 0, "own"], [1, 0, "own"], [2, 0, "own"]]},
+        {"name": "row", "winners": [1, 2], "anchors": "any",
+         "cells": [[0, 0, "own"], [0, 1, "own"], [0, 2, "own"], [0, 3, "own"]]},
+    ],
+    "learned_from": "test_game_sim",
+}
+
+
+@pytest.fixture(scope="module")
+def robot() -> Robot:
+    """One station for the module; the robot locates the board with its camera."""
+    return Robot()
+
+
+def _check_game(rules: RuleSet, result, robot_colour: int) -> None:
+    assert any(m.by_robot and m.player == robot_colour for m in result.moves)
+    assert result.outcome is not None, "the game did not finish"
+    for move in result.moves:
+        assert move.camera_ok, f"move {move.number}: the camera read {move.seen} ({move.message})"
+        if move.by_robot:
+            assert move.message == "", move.message
+    board, outcome = play_outcome(rules, [int(c) for c in result.columns])
+    assert board == result.board
+    assert outcome == result.outcome
+
+
+def test_full_standard_game_engine_against_scripted_opponent(robot):
+    rules = standard()
+    opponent = blocking_chooser(rules, [3, 2, 4, 1, 5, 0, 6, 3, 2, 4, 1, 5])
+    result = play_game(robot, rules, engine_chooser(rules), opponent, robot_colour=YELLOW)
+    _check_game(rules, result, YELLOW)
+    assert len(result.moves) >= 9        # the opponent blocks, so this is no three-move game
+
+
+def test_full_game_under_a_learned_variant(robot, tmp_path):
+    path = tmp_path / "variant.json"
+    path.write_text(json.dumps(VARIANT))
+    rules = RuleSet.load(path)
+    opponent = blocking_chooser(rules, [0, 0, 6, 6, 1, 5, 0, 6, 2, 4])
+    result = play_game(robot, rules, engine_chooser(rules), opponent, robot_colour=YELLOW)
+    _check_game(rules, result, YELLOW)
+    winning = rules.winning_condition(result.board, result.outcome) if result.outcome else None
+    assert winning is not None and winning.name in ("column of three", "row")
+
+
+def test_a_missed_column_is_reported_with_what_the_camera_saw(robot):
+    """Plan to a board believed one column pitch toward -y: the chip aimed at
+    column 3 lands in column 2, and the robot says so instead of claiming success."""
+    robot.clear_board()
+    geometry = robot.station.board_geometry()
+    X_WB = robot.fix.X_WB if robot.fix is not None else geometry.X_WB
+    X_wrong = X_WB @ RigidTransform([0, -geometry.column_pitch, 0])
+    honest_planner = robot.planner
+    robot.planner = ColumnPlanner(honest_planner.frames.with_board_pose(X_wrong, X_WB))
+    try:
+        report = robot.robot_move(3, YELLOW)
+    finally:
+        robot.planner = honest_planner
+    assert not report.ok
+    assert report.landed_column == 2
+    assert "landed in column 2" in report.message
+    assert report.seen_board is not None and report.seen_board[0, 2] == YELLOW
+    assert robot.board[0, 2] == YELLOW and robot.board.heights[3] == 0
