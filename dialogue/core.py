@@ -19,7 +19,7 @@ import random
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterable
 
 import numpy as np
 
@@ -473,7 +473,7 @@ class Dialogue:
             return
         row = self.demo_board.drop(landed, colour)
         self.drops.append((landed, colour))
-        self.say(self.demo_board.ansi(highlight=[(row, landed)]))
+        self.say(board_text(self.demo_board, [(row, landed)]))
         self.robot(f"A {NAME[colour]} chip fell into column {landed}.")
 
     def _person_drop(self, column: int, colour: int) -> int | None:
@@ -506,14 +506,14 @@ class Dialogue:
         for c, p in self.drops:
             self.body.person_drop(c, p)
             self.demo_board.drop(c, p)
-        self.say(self.demo_board.ansi())
+        self.say(board_text(self.demo_board))
         self.robot(f"I took back the {NAME[colour]} chip in column {column}.")
 
     def _show_demo_board(self) -> None:
-        self.say(self.demo_board.ansi())
+        self.say(board_text(self.demo_board))
 
     def _show_board(self, board: Board) -> None:
-        self.say(board.ansi())
+        self.say(board_text(board))
 
     def _demonstration_done(self) -> None:
         if not self.drops:
@@ -801,12 +801,12 @@ class Dialogue:
             seen = self._look()
         if seen is None or seen == g.board:
             self.robot("The board, as my camera reads it:" if seen is not None else "The board:")
-            self.say(g.board.ansi(highlight=[g.board.history[-1]]))
+            self.say(board_text(g.board, [g.board.history[-1]]))
         else:
             self.robot("My camera sees something different from the moves we made:")
             self._show_board(seen)
             self.robot("I'll go by the moves we made:")
-            self.say(g.board.ansi(highlight=[g.board.history[-1]]))
+            self.say(board_text(g.board, [g.board.history[-1]]))
         outcome = self.rules.outcome_after_move(g.board)
         if outcome is None:
             return
@@ -833,6 +833,20 @@ class Dialogue:
             self._ask_level()
             return
         self._finish("Thank you for playing with me! Goodbye.")
+
+
+_LETTER = {"Y": "\x1b[1;93mY\x1b[0m", "R": "\x1b[1;91mR\x1b[0m",
+           "y": "\x1b[1;4;93mY\x1b[0m", "r": "\x1b[1;4;91mR\x1b[0m", "·": "\x1b[2m·\x1b[0m"}
+
+
+def board_text(board: Board, highlight: Iterable[tuple[int, int]] = ()) -> str:
+    """The board as coloured letters (Y yellow, R red, the last chip underlined).
+
+    Letters rather than coloured dots, so the board still reads on a terminal
+    without colour (or for a person who cannot tell yellow from red)."""
+    lines = board.pretty(colour=False, highlight=highlight).splitlines()
+    body = ["".join(_LETTER.get(ch, ch) for ch in line) for line in lines[:-2]]
+    return "\n".join(body + lines[-2:])
 
 
 def unique_name(name: str, taken: set[str]) -> str:

@@ -4,7 +4,7 @@ from __future__ import annotations
 from c4drake.board import RED, YELLOW, Board
 from c4drake.cli_dialogue import dialogue_argv
 from c4drake.rules import Condition, standard
-from dialogue.core import parse_drop, parse_level, win_words, yes_no
+from dialogue.core import board_text, parse_drop, parse_level, win_words, yes_no
 from dialogue.person import drop_lines
 
 
@@ -48,3 +48,11 @@ def test_drop_lines_rebuild_the_board_under_gravity() -> None:
         colour, column = parse_drop(line)
         rebuilt.drop(column, colour)
     assert rebuilt == board
+
+
+def test_board_text_reads_without_colour() -> None:
+    import re
+
+    board = Board.from_moves("3344")
+    plain = re.sub(r"\x1b\[[0-9;]*m", "", board_text(board, [board.history[-1]]))
+    assert plain.splitlines()[-4:-2] == ["|· · · R R · ·|", "|· · · Y Y · ·|"]
