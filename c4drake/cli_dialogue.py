@@ -102,6 +102,7 @@ def play(args: argparse.Namespace) -> int:
     if rules is not None and not rules.conditions:
         raise ValueError(f"{args.rules}: has no conditions to play with")
     path = args.out or args.rules or default_rules_path()
+    path.parent.mkdir(parents=True, exist_ok=True)  # fail now, not after an hour of teaching
     shell = Shell()
     robot = _robot(args, shell.say)
     d = Dialogue(robot, _settings(args, path, not args.no_pictures), shell.say, rules=rules)
@@ -120,6 +121,7 @@ def demo(args: argparse.Namespace) -> int:
     if args.games < 0:
         raise ValueError(f"--games must be 0 or more, got {args.games}")
     path = args.out or data_dir() / "demo-rules.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
 
     def say(text: str) -> None:
         print(text, flush=True)

@@ -220,7 +220,10 @@ class Dialogue:
 
     # -- start ---------------------------------------------------------------
     def start(self) -> None:
-        self.robot("Hello! I am Baxter. Teach me a game on this Connect Four board, and then we can play it.")
+        if self.loaded is None:
+            self.robot("Hello! I am Baxter. Teach me a game on this Connect Four board, and then we can play it.")
+        else:
+            self.robot("Hello! I am Baxter. Let's play a game on this Connect Four board.")
         url = self.body.meshcat_url
         if url:
             self.robot(f"You can watch me in your browser: {url}")
@@ -298,10 +301,14 @@ class Dialogue:
             self.robot("I haven't learned a way to win yet, so there is nothing to save.")
             return None
         path = self.settings.rules_path
-        if self.saved_to is None and self.loaded is None and path.exists():
-            backup = path.with_name(path.name + ".bak")
-            backup.write_bytes(path.read_bytes())
-        self.rules.save(path)
+        try:
+            if self.saved_to is None and self.loaded is None and path.exists():
+                backup = path.with_name(path.name + ".bak")
+                backup.write_bytes(path.read_bytes())
+            self.rules.save(path)
+        except OSError as e:
+            self.robot(f"I could not save to {path} ({e.strerror or e}); what I learned is still in my memory.")
+            return None
         self.saved_to = path
         n = len(self.rules.conditions)
         self.robot(f"I saved {n} way{'s' if n != 1 else ''} to win in {path}")
