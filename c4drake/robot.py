@@ -25,7 +25,8 @@ from c4drake.station import ColumnFullError, StationError, build_station, models
 from c4drake.vision import VisionResult, read_board
 from planning.execute import ArmDriver, Execution
 from planning.localise import BoardFix, locate
-from planning.planner import ColumnPlanner
+from planning.ik import IkError
+from planning.planner import ColumnPlanner, PlanningError
 from planning.scene_frames import board_body_pose, frames_from_plant
 
 RETRIES = 1     # extra attempts when a chip misses the board entirely
@@ -116,7 +117,11 @@ class Robot:
         if not self.board.can_drop(column):
             return MoveReport(False, None, None, f"column {column} is full or not on the board",
                               time.perf_counter() - t0)
-        plan = self.planner.plan(column)
+        try:
+            plan = self.planner.plan(column)
+        except (IkError, PlanningError) as e:
+            return MoveReport(False, None, None, f"I cannot plan a safe move to column {column}: {e}",
+                              time.perf_counter() - t0)
         expected = self.board.copy()
         expected.drop(column, colour)
         executions: list[Execution] = []

@@ -18,7 +18,7 @@ from c4drake.station import build_station
 from planning.execute import ArmDriver
 from planning.ik import IkError
 from planning.localise import locate
-from planning.planner import ColumnPlanner
+from planning.planner import ColumnPlanner, slot_line_distance
 from planning.scene_frames import board_body_pose, frames_from_plant
 from planning.trajectory import CHECK_CLEARANCE, plan_move
 
@@ -70,11 +70,13 @@ def check_trajectories(columns: list[int] | None = None, board_pose: RigidTransf
             raise ValueError(f"column {column} is not on the board (0..{frames.columns - 1})")
     out = []
     for column in columns:
-        out.append(_check_column(station, planner, column))
+        out.append(_check_column(station, planner, column, frames.slot_poses[column]))
     return out
 
 
-def _check_column(station, planner: ColumnPlanner, column: int) -> ColumnCheck:
+def _check_column(station, planner: ColumnPlanner, column: int, X_W_true_slot: RigidTransform) -> ColumnCheck:
+    """One column; the release error is measured from the slot where the board
+    really is (the plant), not where the robot believed it to be."""
     t0 = time.perf_counter()
     nan = float("nan")
     try:
@@ -92,6 +94,6 @@ def _check_column(station, planner: ColumnPlanner, column: int) -> ColumnCheck:
     driver = ArmDriver(station, simulator, planner.model)
     driver.place(planner.home)
     chip = station.present_chip(context, 1 + column % 2)
-    ex = driver.run(plan, chip, lambda p: planner.slot_line_distance(column, p))
+    ex = driver.run(plan, chip, lambda p: slot_line_distance(X_W_true_slot, p))
     return ColumnCheck(column, True, limits_ok, r["limit_margin_rad"], r["peak_speed_ratio"],
                        r["min_clearance_m"], ex.release_error_m, ex.landed_column, time.perf_counter() - t0)

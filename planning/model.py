@@ -13,9 +13,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
-from pydrake.geometry import (
-    Cylinder, GeometryInstance, MakePhongIllustrationProperties, ProximityProperties, Role, SceneGraph, Shape,
-)
+from pydrake.geometry import Cylinder, ProximityProperties, Shape
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
@@ -124,8 +122,6 @@ class PlanningModel:
         self.context: Context = self.diagram.CreateDefaultContext()
         self.plant_context = plant.GetMyMutableContextFromRoot(self.context)
         self.sg_context = self.scene_graph.GetMyContextFromRoot(self.context)
-        self.robot_ids = set(self.scene_graph.model_inspector().GetGeometryIds(
-            self._all_geometry_set(), Role.kProximity)) - {g for ids in self.obstacle_ids.values() for g in ids}
 
         self.right_index = np.array([self._q_index(j) for j in RIGHT_ARM])
         self.right_v_index = np.array([plant.GetJointByName(j, self.baxter).velocity_start() for j in RIGHT_ARM])
@@ -134,11 +130,6 @@ class PlanningModel:
         self.lower = plant.GetPositionLowerLimits()[self.right_index]
         self.upper = plant.GetPositionUpperLimits()[self.right_index]
         self.velocity_limits = plant.GetVelocityUpperLimits()[self.right_index]
-
-    def _all_geometry_set(self):
-        from pydrake.geometry import GeometrySet
-        inspector = self.scene_graph.model_inspector()
-        return GeometrySet(inspector.GetAllGeometryIds())
 
     def _q_index(self, joint: str) -> int:
         return self.plant.GetJointByName(joint, self.baxter).position_start()

@@ -3,6 +3,7 @@ trajectory and its pre-run check (limits, speeds, sampled clearance)."""
 from __future__ import annotations
 
 import numpy as np
+from pydrake.math import RigidTransform
 
 from planning.ik import PoseCache
 from planning.model import PlanningModel, SceneFrames
@@ -36,8 +37,12 @@ class ColumnPlanner:
         return self._plans[column]
 
     def slot_line_distance(self, column: int, p_W: np.ndarray) -> float:
-        """Horizontal distance of a point from the vertical centre line of slot `column`
-        (in the slot frame: the x, y offsets)."""
-        X = self.frames.slot_poses[column]
-        p = X.inverse() @ np.asarray(p_W)
-        return float(np.hypot(p[0], p[1]))
+        """Distance of a point from the centre line of slot `column` as planned to."""
+        return slot_line_distance(self.frames.slot_poses[column], p_W)
+
+
+def slot_line_distance(X_W_slot: RigidTransform, p_W: np.ndarray) -> float:
+    """Horizontal distance of a point from a slot's vertical centre line (the x, y
+    offsets in the slot frame)."""
+    p = X_W_slot.inverse() @ np.asarray(p_W)
+    return float(np.hypot(p[0], p[1]))

@@ -8,7 +8,7 @@ of the scene contract (brief-drake.md).
 """
 from __future__ import annotations
 
-from pydrake.geometry import Cylinder, Role, SceneGraph
+from pydrake.geometry import Cylinder, SceneGraph
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context

@@ -17,7 +17,7 @@ from c4drake.robot import nominal_board_pose
 from c4drake.station import build_station
 from planning.check import MAX_RELEASE_ERROR_M, check_trajectories
 from planning.ik import AXIS_TOLERANCE, POSITION_TOLERANCE, PoseCache, column_targets, pick_targets, solve_tip
-from planning.model import BAXTER_URL, MODELS_DIR, RIGHT_ARM, PlanningModel
+from planning.model import BAXTER_URL, MODELS_DIR, PlanningModel
 from planning.planner import ColumnPlanner
 from planning.scene_frames import frames_from_plant
 from planning.trajectory import CHECK_CLEARANCE
