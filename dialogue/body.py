@@ -7,29 +7,47 @@ means the conversation logic can be read and changed without the simulator.
 """
 from __future__ import annotations
 
-from typing import Any, Protocol
+from typing import Protocol
 
 import numpy as np
 
 from c4drake.board import Board
 
 
+class Sight(Protocol):
+    """What the camera read (`c4drake.vision.VisionResult`)."""
+
+    board: Board | None
+    confident: bool
+    reason: str
+
+
+class MoveOutcome(Protocol):
+    """How an arm move went (`c4drake.robot.MoveReport`)."""
+
+    ok: bool
+    landed_column: int | None
+    seen_board: Board | None
+    message: str
+
+
 class Body(Protocol):
     """The robot as the dialogue sees it (satisfied by `c4drake.robot.Robot`)."""
 
-    meshcat_url: str | None
+    @property
+    def meshcat_url(self) -> str | None: ...
 
-    def person_drop(self, column: int, colour: int) -> Any:
-        """The person drops a chip of ``colour`` (1 yellow, 2 red) into ``column``."""
+    def person_drop(self, column: int, colour: int) -> tuple[int, int] | None:
+        """The person drops a chip of ``colour`` (1 yellow, 2 red); the (row, column) it settled in."""
 
-    def robot_move(self, column: int, colour: int) -> Any:
-        """The arm picks a chip and drops it in ``column``; returns a MoveReport."""
+    def robot_move(self, column: int, colour: int) -> MoveOutcome:
+        """The arm picks a chip from the feeder and drops it in ``column``, checked by camera."""
 
-    def look(self) -> Any:
-        """Read the board through the robot's camera; returns a VisionResult."""
+    def look(self) -> Sight:
+        """Read the board through the robot's camera."""
 
     def clear_board(self) -> None:
         """Empty the board (every chip back to storage)."""
 
     def person_picture(self, board: Board | None = None) -> np.ndarray:
-        """RGB image of ``board`` (or the real one) from the person's side."""
+        """RGB image of ``board`` (or of the live scene) from the person's side."""

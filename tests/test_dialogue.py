@@ -195,3 +195,19 @@ def test_garbage_ctrl_c_and_eof_at_each_phase_end_cleanly(robot: Any, tmp_path: 
         code, d, _ = run_session(robot, settings, {}, lambda _d: next(lines))
         assert code == 0 and d.finished, phase
         assert rules_path.read_bytes() == first, phase
+
+
+def test_demo_command_teaches_with_the_simulated_teacher(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                                         monkeypatch: pytest.MonkeyPatch) -> None:
+    from c4drake.cli import main
+
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "data"))
+    truth = tmp_path / "truth.json"
+    COLUMN_TRUTH.save(truth)
+    out = tmp_path / "learned.json"
+    code = main(["demo", "--known-board", "--no-play", "--no-pictures", "--truth", str(truth), "--out", str(out)])
+    printed = capsys.readouterr().out
+    assert code == 0
+    assert "Can you please show me a way to win?" in printed and "Is this a win for" in printed
+    assert "demo: 1 way(s) to win learned" in printed
+    assert agree(RuleSet.load(out), COLUMN_TRUTH)
