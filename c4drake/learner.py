@@ -132,7 +132,7 @@ class ConditionLearner:
         self.history: list[tuple[Question, bool]] = []
         self._h1_log: list[tuple] = []
         self._joint: list[tuple] = []
-        self._asked_forms: set[tuple] = set()
+        self._asked_forms: set[tuple[frozenset, frozenset]] = set()
         self.contradictions = 0
         self._reask: Question | None = None
         self._recheck_pool: frozenset | None = None
@@ -361,11 +361,14 @@ class ConditionLearner:
                 assign = {}
                 for (r, c), v in chips.items():
                     assign[(r + dr, c + dc)] = (3 - v) if swap else v
-                clear = moved(self.e_req, dr, dc)
+                # the open empty cells travel with the pattern and stay empty, so that the
+                # answer says where the pattern may go whatever those cells turn out to need
+                if len(moved(self.e_open, dr, dc)) < len(self.e_open):
+                    continue
+                clear = moved(self.e_req, dr, dc) + moved(self.e_open, dr, dc)
                 if (dr, dc) != (0, 0):
                     clear += [p for p in self.yellow if p not in assign]
-                board = self._compose(assign, clear, variant, soft_clear=moved(self.e_open, dr, dc),
-                                      player=RED if swap else YELLOW)
+                board = self._compose(assign, clear, variant, player=RED if swap else YELLOW)
                 if board is None:
                     continue
                 kinds: tuple[str, ...] = ()
@@ -549,8 +552,8 @@ class ConditionLearner:
                             words.append(f"dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}"
                                          + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
                         text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
-                        if ("clean", xs, tuple(reds), (dr, dc)) in self._asked_forms:
-                            break
+                        if any(xs >= fx and frozenset(reds) >= fr for fx, fr in self._asked_forms):
+                            break  # contains a combination already answered "no"
                         q = self._question(tuple(kinds), board, YELLOW, text, ("clean", xs, tuple(reds), (dr, dc)),
                                            shift=dc if dr == 0 else 0, empty_test=xs)
                         q.at = (dr, dc)
@@ -660,7 +663,7 @@ class ConditionLearner:
                 self._answer_empty_state(x, False)
             elif x:
                 self._joint.append(self._h1_log[-1])  # "no": the pattern failed, or a filled cell mattered
-                self._asked_forms.add(question.form)
+                self._asked_forms.add((question.form[1], frozenset(question.form[2])))
             self._recompute()
             self._resolve_joint()
         else:
