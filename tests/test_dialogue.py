@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import random
+import threading
 from pathlib import Path
 from typing import Any, Callable
 
@@ -61,11 +62,13 @@ class Keyboard:
         self.script = {k: list(v) for k, v in script.items()}
         self.fallback = fallback
         self.typed: list[tuple[Phase, str]] = []
+        self.toolbars: list[str] = []
 
     def __call__(self, d: Dialogue) -> None:
         queue = self.script.get(d.phase)
         text = queue.pop(0) if queue else self.fallback(d)
         self.typed.append((d.phase, text))
+        self.toolbars.append(d.toolbar())
         if text == "<EOF>":
             self.pipe.send_text("\x04")
         elif text == "<C-c>":
@@ -82,7 +85,13 @@ def run_session(body: Any, settings: Settings, script: dict[Phase, list[str]], f
         keyboard = Keyboard(pipe, script, fallback)
         shell = Shell(input=pipe, output=DummyOutput(), before_prompt=keyboard)
         d = Dialogue(body, settings, shell.say, rules=rules)
-        code = shell.run(d)
+        # a key the dialogue never accepts would wait forever: closing the input ends it (as EOF)
+        watchdog = threading.Timer(240, pipe.close)
+        watchdog.start()
+        try:
+            code = shell.run(d)
+        finally:
+            watchdog.cancel()
     return code, d, keyboard
 
 
@@ -132,6 +141,9 @@ def test_teach_the_column_win_then_play_a_full_game_in_drake(robot: Any, tmp_pat
     asked = sum(1 for phase, _ in keyboard.typed if phase is Phase.QUESTION)
     assert 1 <= asked <= 15
     assert len(list((tmp_path / "pictures").glob("*question*.png"))) == asked
+    assert "▀" in said  # each picture drawn in the terminal as half-blocks
+    assert "phase: questions | question 1 of 15" in keyboard.toolbars[
+        next(i for i, (phase, _) in enumerate(keyboard.typed) if phase is Phase.QUESTION)]
     # the rule was saved as soon as it was confirmed and means what the truth means
     assert agree(RuleSet.load(rules_path), COLUMN_TRUTH)
     # a whole game was played in the simulation, read by the camera after every move
