@@ -23,7 +23,7 @@ from c4drake.render import board_picture, render_state
 from c4drake.rules import RuleSet
 from c4drake.station import ColumnFullError, StationError, build_station, models_dir
 from c4drake.vision import VisionResult, read_board
-from planning.execute import ArmDriver, Execution
+from planning.execute import ArmDriver, Execution, without_rendering
 from planning.localise import BoardFix, locate
 from planning.ik import IkError
 from planning.planner import ColumnPlanner, PlanningError
@@ -66,6 +66,10 @@ class Robot:
         self.meshcat = Meshcat() if meshcat else None
         self.station = build_station(meshcat=self.meshcat, board_pose=board_pose)
         self.context = self.station.create_context()
+        without_rendering(self.station, self.context)
+        # Pictures come from a second context of the same diagram, posed like the
+        # simulation's before each shot (the simulating context has no renderer).
+        self._eyes = self.station.diagram.CreateDefaultContext()
         self.simulator = self.station.make_simulator(self.context)
         plant_context = self.station.plant_context(self.context)
         self._frames = frames_from_plant(self.station.plant, self.station.scene_graph, plant_context)
@@ -86,11 +90,17 @@ class Robot:
 
         Only the scene model's nominal pose is used as the prior (height, tilt);
         the station's true board pose is never read."""
-        self.fix = locate(self.station, self.context, nominal_board_pose())
+        self.fix = locate(self.station, self._posed_eyes(), nominal_board_pose())
         self.planner = ColumnPlanner(self._frames.with_board_pose(self.fix.X_WB, self._X_WB_plant))
         self.driver = ArmDriver(self.station, self.simulator, self.planner.model)
         self.driver.place(self.planner.home)
         return self.fix
+
+    def _posed_eyes(self):
+        """The picture context, with every body where the simulation has it."""
+        q = self.station.plant.GetPositions(self.station.plant_context(self.context))
+        self.station.plant.SetPositions(self.station.plant_context(self._eyes), q)
+        return self._eyes
 
     @property
     def meshcat_url(self) -> str | None:
@@ -108,7 +118,7 @@ class Robot:
 
     def look(self) -> VisionResult:
         """Read the board from the robot camera's current picture."""
-        image = render_state(self.station, self.context, "robot")
+        image = render_state(self.station, self._posed_eyes(), "robot")
         return read_board(image, self.board.rows, self.board.columns, "robot", self.station.geometry)
 
     def robot_move(self, column: int, colour: int) -> MoveReport:
@@ -175,5 +185,5 @@ class Robot:
     def person_picture(self, board: Board | None = None) -> np.ndarray:
         """What the person sees: the live board (None) or a picture of any `board`."""
         if board is None:
-            return render_state(self.station, self.context, "person")
+            return render_state(self.station, self._posed_eyes(), "person")
         return board_picture(board, "person")

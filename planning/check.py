@@ -15,7 +15,7 @@ import numpy as np
 from pydrake.math import RigidTransform
 
 from c4drake.station import build_station
-from planning.execute import ArmDriver
+from planning.execute import ArmDriver, without_rendering
 from planning.ik import IkError
 from planning.localise import locate
 from planning.planner import ColumnPlanner, slot_line_distance
@@ -90,6 +90,7 @@ def _check_column(station, planner: ColumnPlanner, column: int, X_W_true_slot: R
                            r["min_clearance_m"], nan, None, time.perf_counter() - t0,
                            "not executed: the plan fails its pre-run check")
     context = station.create_context()
+    without_rendering(station, context)
     simulator = station.make_simulator(context)
     driver = ArmDriver(station, simulator, planner.model)
     driver.place(planner.home)
