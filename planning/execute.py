@@ -93,6 +93,10 @@ class ArmDriver:
             self._joints[slot].set_angle(self.plant_context, q)
         self._command(np.asarray(q_right), np.zeros(len(q_right)), np.zeros(len(q_right)))
 
+    def _at_rest(self, chip: int, speed: float = 0.003, spin: float = 0.3) -> bool:
+        V = self.station.plant.EvalBodySpatialVelocityInWorld(self.plant_context, self.station.chips[chip].body)
+        return bool(np.linalg.norm(V.translational()) < speed and np.linalg.norm(V.rotational()) < spin)
+
     def run(self, plan: MovePlan, chip: int, slot_line) -> Execution:
         """Executes `plan` carrying station chip `chip`; `slot_line(p_W) -> metres` gives a
         point's distance from the intended slot's centre line (for the release error)."""
@@ -119,7 +123,8 @@ class ArmDriver:
             worst = max(worst, float(np.max(np.abs(self.right_positions() - traj.value(min(
                 (k + 1) * CONTROL_DT, plan.duration)).ravel()))))
         self._command(traj.value(plan.duration).ravel(), np.zeros(7), np.zeros(7))
-        self.station.settle(self.simulator, [chip], max_time=SETTLE_MAX_S)
+        if not self._at_rest(chip):   # it fell while the arm went home; usually settled by now
+            self.station.settle(self.simulator, [chip], max_time=SETTLE_MAX_S)
         body_joint = self.station.chips[chip].joint
         if not body_joint.is_locked(self.plant_context):
             body_joint.Lock(self.plant_context)
