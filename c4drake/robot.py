@@ -58,7 +58,12 @@ def nominal_board_pose() -> RigidTransform:
 
 
 class Robot:
-    """Baxter in the Drake scene, with camera-checked moves (see the module docstring)."""
+    """Baxter in the Drake scene, with camera-checked moves (see the module docstring).
+
+    rules: the rule set in play, kept for callers (the body does not judge games).
+    known_board: plan to the board pose in the model instead of locating it.
+    board_pose: where the board really stands (tests move it; default the model's).
+    """
 
     def __init__(self, rules: RuleSet | None = None, meshcat: bool = False, known_board: bool = False,
                  board_pose: RigidTransform | None = None):
@@ -86,10 +91,12 @@ class Robot:
 
     # -- board localisation ------------------------------------------------
     def relocate(self) -> BoardFix:
-        """Look for the board with the camera and re-plan every column to the slots seen.
+        """Look for the board with the camera and re-plan every column to the slots seen
+        (between moves, with the arm at home).
 
-        Only the scene model's nominal pose is used as the prior (height, tilt);
-        the station's true board pose is never read."""
+        The prior is the scene model's nominal pose (height, tilt); plans depend on
+        the measured pose only (the plant's pose merely carries the board's
+        collision shapes over to it)."""
         self.fix = locate(self.station, self._posed_eyes(), nominal_board_pose())
         self.planner = ColumnPlanner(self._frames.with_board_pose(self.fix.X_WB, self._X_WB_plant))
         self.driver = ArmDriver(self.station, self.simulator, self.planner.model)
