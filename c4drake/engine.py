@@ -13,7 +13,7 @@ Levels (``Engine.choose(level=...)``):
   move and the person's reply), leaves scored by the heuristic below, wins and
   losses inside those two plies seen exactly. No transposition table, no
   extra look-ahead; equal moves are broken by ``rng`` (centre first without).
-* ``1`` .. ``5`` -- gentle to strong: fixed depths 1, 2, 4 and 6 with random
+* ``1`` .. ``5`` -- gentle to strong: fixed depths 1, 2, 4 and 8, with random
   noise on the move values (and, at 1 and 2, an occasional random move) so a
   child is not beaten the same way twice; 5 is iterative deepening over the
   whole time limit after a short attempt at an exact solve.
@@ -42,12 +42,14 @@ SCALE = _jit_kernel.SCALE
 EXACT_DEPTH = _jit_kernel.EXACT_DEPTH
 INF = SCALE * 1000
 LEVELS: tuple[str | int, ...] = ("paper", 1, 2, 3, 4, 5, "perfect")
-WEIGHTS = (0, 64, 16, 4, 1)  # heuristic weight by cells a placement still misses
+# heuristic weight by cells a placement still misses; chosen by depth-6-vs-paper matches
+# (empty lines counting for nothing mattered most: 0,64,16,4,1 left depth 6 no better than depth 2)
+WEIGHTS = (0, 200, 20, 2, 0)
 MAX_JIT_BITS = 62  # keys stay below 2**63 in numba's int64
 
 # level -> (fixed depth or None for "until the time runs out", noise sigma, chance of a random move)
 _LEVEL_PLAN: dict[int, tuple[int | None, float, float]] = {
-    1: (1, 80.0, 0.30), 2: (2, 30.0, 0.10), 3: (4, 10.0, 0.0), 4: (6, 3.0, 0.0), 5: (None, 0.0, 0.0)}
+    1: (1, 80.0, 0.30), 2: (2, 30.0, 0.10), 3: (4, 4.0, 0.0), 4: (8, 0.0, 0.0), 5: (None, 0.0, 0.0)}
 _WORDS = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven", 8: "eight"}
 
 
@@ -371,8 +373,7 @@ class Engine:
             vals = self._root_values(pos, depth, use_tt=True)
             choice = self._from_values(pos, vals, depth, sigma, p_random, rng, t0)
         else:
-            choice = self._strong(pos, time_limit, t0, rng if seeded else None,
-                                  exact_share=0.25 if level == 5 else 0.6)
+            choice = self._strong(pos, t0, rng if seeded else None, level)
         choice.reason = self.reason(board, player, choice.column)
         return choice
 
@@ -398,22 +399,42 @@ class Engine:
         value, plies = self._exact_from_score(v, pos.n) if exact else (None, None)
         return Choice(col, value, exact, depth, int(self.cnt[0]), time.perf_counter() - t0, best, None, plies, v)
 
-    def _strong(self, pos: _Position, time_limit: float, t0: float, rng: Any, exact_share: float) -> Choice:
-        deadline = self.ctrl[0]
-        self.ctrl[0] = t0 + time_limit * exact_share
-        score = self._solve_exact(pos)
-        best = self._exact_best_moves(pos, score) if score is not None else None
-        if score is not None and best:
-            value, plies = self._exact_from_score(score, pos.n)
-            return Choice(_pick(rng, best) if rng is not None else best[0], value, True, self.cells - pos.n,
-                          int(self.cnt[0]), time.perf_counter() - t0, best, None, plies, score)
+    def _strong(self, pos: _Position, t0: float, rng: Any, level: str | int) -> Choice:
+        """Levels 5 and perfect: an exact solve and iterative deepening share the limit.
+
+        Far from the end (over 30 empty cells) perfect deepens first, since an
+        exact solve rarely finishes there, and tries the exact solve last.
+        """
+        deadline = self.deadline
+        if level == "perfect" and self.cells - pos.n > 30:
+            self.ctrl[0] = t0 + 0.85 * (deadline - t0)
+            found = self._deepen(pos, self.cells)
+            if found is None or not found[3]:
+                self.ctrl[0] = deadline
+                self.cnt[1] = 0
+                solved = self._try_exact(pos, t0, rng)
+                if solved is not None:
+                    return solved
+            return self._from_deepening(pos, found, t0)
+        self.ctrl[0] = t0 + (0.7 if level == "perfect" else 0.25) * (deadline - t0)
+        solved = self._try_exact(pos, t0, rng)
+        if solved is not None:
+            return solved
         self.ctrl[0] = deadline
         self.cnt[1] = 0
-        found = self._deepen(pos, self.cells)
-        if found is None:
-            col, v, d, exact = pos.legal[0], 0, 0, False
-        else:
-            col, v, d, exact = found
+        return self._from_deepening(pos, self._deepen(pos, self.cells), t0)
+
+    def _try_exact(self, pos: _Position, t0: float, rng: Any) -> Choice | None:
+        score = self._solve_exact(pos)
+        best = self._exact_best_moves(pos, score) if score is not None else None
+        if not best:
+            return None
+        value, plies = self._exact_from_score(score, pos.n)
+        return Choice(_pick(rng, best) if rng is not None else best[0], value, True, self.cells - pos.n,
+                      int(self.cnt[0]), time.perf_counter() - t0, best, None, plies, score)
+
+    def _from_deepening(self, pos: _Position, found: tuple[int, int, int, bool] | None, t0: float) -> Choice:
+        col, v, d, exact = found if found is not None else (pos.legal[0], 0, 0, False)
         value, plies = self._exact_from_score(v, pos.n) if exact else (None, None)
         return Choice(col, value, exact, d, int(self.cnt[0]), time.perf_counter() - t0, [col], None, plies, v)
 
