@@ -537,7 +537,7 @@ class Dialogue:
         if seen != self.demo_board:
             self.robot("That is not what I expected from the chips you typed.")
         self.phase = Phase.SEEN
-        self.robot("Is that right? Is this a way to win?")
+        self.robot("Is that what is on the board?")
 
     def _look(self) -> Board | None:
         """The board as the robot's camera reads it; the reason is said when unsure."""

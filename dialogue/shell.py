@@ -9,8 +9,11 @@ the terminal's own scrollback; a full-screen layout would hide it.
 """
 from __future__ import annotations
 
+import contextlib
 import os
-from typing import Callable
+import signal
+import threading
+from typing import Callable, Iterator
 
 from prompt_toolkit import PromptSession
 from prompt_toolkit.filters import Condition
@@ -76,6 +79,29 @@ class Shell:
         return rest == "" or any(w[0] == previous_key and w[1:] == rest
                                  for w in ("yes", "yeah", "yep", "no", "nope"))
 
+    @contextlib.contextmanager
+    def _finish_first(self) -> Iterator[list[bool]]:
+        """Defer Ctrl-C while the robot acts: the arm finishes its move, then the robot asks.
+
+        An interrupt in the middle of a Drake simulation step leaves the
+        simulator unusable, which would lose the game (and the person's trust).
+        """
+        asked: list[bool] = []
+        if threading.current_thread() is not threading.main_thread():
+            yield asked
+            return
+
+        def request(signum: int, frame: object) -> None:
+            if not asked:
+                self.say("Baxter: (Ctrl-C: let me finish this first, then I'll ask whether to stop.)")
+            asked.append(True)
+
+        previous = signal.signal(signal.SIGINT, request)
+        try:
+            yield asked
+        finally:
+            signal.signal(signal.SIGINT, previous)
+
     def run(self, dialogue: Dialogue) -> int:
         """Talk until the dialogue ends; Ctrl-C and EOF go to the dialogue, which saves."""
         self.dialogue = dialogue
@@ -100,10 +126,14 @@ class Shell:
                 previous_key = None
                 continue
             previous_key = by_key
-            try:
-                dialogue.handle(line)
-            except KeyboardInterrupt:  # Ctrl-C while the arm moved or the robot thought
+            with self._finish_first() as asked:
+                try:
+                    dialogue.handle(line)
+                except KeyboardInterrupt:  # only where Ctrl-C could not be deferred
+                    dialogue.interrupt()
+                    continue
+                except Exception as e:  # a fault inside the robot must not lose what was taught
+                    dialogue.failure(e)
+            if asked and not dialogue.finished:
                 dialogue.interrupt()
-            except Exception as e:  # a fault inside the robot must not lose what was taught
-                dialogue.failure(e)
         return dialogue.exit_code
