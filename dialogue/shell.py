@@ -87,13 +87,13 @@ class Shell:
         simulator unusable, which would lose the game (and the person's trust).
         """
         asked: list[bool] = []
-        if threading.current_thread() is not threading.main_thread():
+        if self.dialogue is None or threading.current_thread() is not threading.main_thread():
             yield asked
             return
 
         def request(signum: int, frame: object) -> None:
             if not asked:
-                self.say("Baxter: (Ctrl-C: let me finish this first, then I'll ask whether to stop.)")
+                self.dialogue.robot("(Ctrl-C: let me finish this first, then I'll ask whether to stop.)")
             asked.append(True)
 
         previous = signal.signal(signal.SIGINT, request)

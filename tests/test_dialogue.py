@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import random
+import signal
 import threading
 from pathlib import Path
 from typing import Any, Callable
@@ -42,6 +43,18 @@ class CountingBody:
     def look(self) -> Any:
         self.looks += 1
         return self.robot.look()
+
+
+class CtrlCDuringFirstMove(CountingBody):
+    """The real robot; a Ctrl-C (SIGINT) arrives just as the arm starts its first move."""
+
+    fired = False
+
+    def robot_move(self, column: int, colour: int) -> Any:
+        if not self.fired:
+            self.fired = True
+            signal.raise_signal(signal.SIGINT)
+        return self.robot.robot_move(column, colour)
 
 
 @pytest.fixture(scope="module")
@@ -191,12 +204,17 @@ def test_garbage_ctrl_c_and_eof_at_each_phase_end_cleanly(robot: Any, tmp_path: 
         Phase.LEVEL: ["blah", "<C-c>", "9", "1"],  # (an empty line here means "keep the level")
         Phase.STARTER: garbage + ["maybe", "me"],
         Phase.MOVE: ["", "blah", "7", "-3", "undo", "<C-c>", "2", "<C-c>"],
-        Phase.QUIT_ASK: ["n", "n", "n", "<C-c>"],  # go on after each Ctrl-C; the last one, twice, quits
+        Phase.QUIT_ASK: ["n", "n", "n", "n", "<C-c>"],  # go on after each Ctrl-C; the last one, twice, quits
     }
-    code, d, _ = run_session(robot, settings, script, reply, rules=RuleSet.load(rules_path))
+    body = CtrlCDuringFirstMove(robot)
+    code, d, _ = run_session(body, settings, script, reply, rules=RuleSet.load(rules_path))
     said = "\n".join(d.transcript)
     assert code == 0 and d.finished and d.games_played == 0
     assert "Column 7 is off the board" in said
+    # Ctrl-C during the arm's move: the move finished (camera-checked), then the robot asked
+    assert body.fired and "let me finish this first" in said
+    assert d.game is not None and d.game.board.count(d.game.robot) == 1 == d.game.board.count(d.game.person)
+    assert robot.look().board == d.game.board
     assert agree(RuleSet.load(rules_path), COLUMN_TRUTH, n=300)
     assert RuleSet.load(rules_path).to_dict() == RuleSet.from_dict(json.loads(first)).to_dict()
 
