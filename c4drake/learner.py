@@ -244,10 +244,13 @@ class ConditionLearner:
                 if run >= 3:
                     continue  # never stack four of a colour
                 same = run >= 2
+                # fillers keep away from chips of their colour, so they form no pattern of their own
+                near = sum(1 for dr in (-1, 0, 1) for dc in (-1, 0, 1)
+                           if (dr or dc) and 0 <= h + dr < rows and 0 <= c + dc < cols and grid[h + dr, c + dc] == colour)
                 if rng is not None:
-                    key = (same, h + 3 * rng.random(), -min(dist, 3), c)
+                    key = (same, near, h + 3 * rng.random(), -min(dist, 3), c)
                 else:
-                    key = (same, h, -min(dist, 3), c if variant % 2 == 0 else -c)
+                    key = (same, near, h, -min(dist, 3), c if variant % 2 == 0 else -c)
                 if best_key is None or key < best_key:
                     best, best_key = c, key
             if best is None:
@@ -384,18 +387,34 @@ class ConditionLearner:
                                      ("shift", dr == 0, dc == 0, swap), shift=dc if dr == 0 else 0), variant
 
     def _count_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
+        """One yellow chip changed into red. When asking again (after a surprising answer)
+        and the pattern is known to go anywhere, the same change on a moved copy, so the
+        rest of the board (and any other way to win on it) differs."""
         if "p1_count" not in self.types:
             return
+        offsets = [(0, 0)]
+        if self._reask is not None and self._reask.kind == "p1_count":
+            alive_t = self.vs.alive.any(axis=(1, 2))
+            if alive_t[ANY] and alive_t.sum() == 1:
+                offsets += self._offsets(self._live_chips(), per_kind=2)
         for i, p in enumerate(self.yellow):
             if self.vs.bit_status(i) != "open":
                 continue
-            assign = self._demo_assign()
-            assign[p] = RED
-            board = self._compose(assign, sorted(self.e_req), variant, soft_clear=sorted(self.e_open))
-            if board is not None:
-                yield self._question(("p1_count",), board, YELLOW,
-                                     f"I changed the yellow chip at {cell_words([p])} into a red one",
-                                     ("count", p)), variant
+            for dr, dc in offsets:
+                assign = {(r + dr, c + dc): v for (r, c), v in self._demo_assign().items()}
+                assign[(p[0] + dr, p[1] + dc)] = RED
+                moved = [(r + dr, c + dc) for r, c in self.empties
+                         if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
+                req = [(r + dr, c + dc) for r, c in self.e_req]
+                if any(not (0 <= r < self.rows and 0 <= c < self.columns) for r, c in assign) or len(req) < len(self.e_req):
+                    continue
+                opened = [q for q in moved if (q[0] - dr, q[1] - dc) in self.e_open]
+                board = self._compose(assign, req, variant, soft_clear=opened)
+                if board is not None:
+                    where = "" if (dr, dc) == (0, 0) else " (on a copy moved " + shift_words(dr, dc) + ")"
+                    yield self._question(("p1_count",), board, YELLOW,
+                                         f"I changed the yellow chip at {cell_words([p])} into a red one{where}",
+                                         ("count", p)), variant
 
     def _red_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
         if "p2_actions" not in self.types:
