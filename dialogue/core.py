@@ -245,7 +245,7 @@ class Dialogue:
     def handle(self, line: str) -> None:
         """One line (or one y/n key) from the person."""
         text = line.strip()
-        low = text.lower()
+        low = text.lower().rstrip(".!")
         if self.phase is Phase.DONE:
             return
         if self.phase is Phase.QUIT_ASK:
@@ -444,7 +444,7 @@ class Dialogue:
                    "say 'done' (or 'I am done') when you are done.")
 
     def _on_demonstrate(self, text: str) -> None:
-        low = text.lower()
+        low = text.lower().rstrip(".!")
         if not low:
             self.robot("Type a column number to drop a yellow chip ('r 2' for red), or 'done'.")
             return
