@@ -2,7 +2,7 @@
 
 Prints: start-up (station + IK + board localisation), wall and simulated
 seconds per robot move for each column, then a full standard game (engine
-against a scripted opponent) move by move and in total, and the same CPU
+against a blocking scripted opponent) move by move and in total, and the same CPU
 time (the machine may be shared). Aims (issue 6): a robot move under 3 s of
 wall, a full game under 2 minutes.
 
@@ -15,7 +15,7 @@ import statistics
 import time
 
 from c4drake.board import NAME, YELLOW
-from c4drake.game_runner import engine_chooser, play_game, scripted_chooser
+from c4drake.game_runner import blocking_chooser, engine_chooser, play_game
 from c4drake.robot import Robot
 from c4drake.rules import standard
 
@@ -47,7 +47,8 @@ def main() -> None:
     rules = standard()
     for game in range(args.games):
         c0 = time.process_time()
-        result = play_game(robot, rules, engine_chooser(rules), scripted_chooser([0, 0, 6, 6, 1, 5, 0, 6, 2, 4]),
+        opponent = blocking_chooser(rules, [3, 2, 4, 1, 5, 0, 6, 3, 2, 4, 1, 5])
+        result = play_game(robot, rules, engine_chooser(rules, seed=game), opponent,
                            robot_colour=YELLOW)
         robot_moves = [m.wall_s for m in result.moves if m.by_robot]
         person_moves = [m.wall_s for m in result.moves if not m.by_robot]
