@@ -133,11 +133,12 @@ def play_game(robot, rules: RuleSet, robot_choose: Chooser, opponent_choose: Cho
                 raise GameError(f"move {number}: {report.message}")
             column = report.landed_column
             message = report.message
+            seen = report.seen_board          # robot_move read the board after the move
         else:
             column = opponent_choose(robot.board.copy(), player)
             robot.person_drop(column, player)
             message = ""
-        seen = robot.look().board
+            seen = robot.look().board
         result.moves.append(MoveRecord(number, player, column, player == robot_colour, seen == robot.board, seen,
                                        time.perf_counter() - tm, message))
         result.outcome = rules.outcome_after_move(robot.board)
