@@ -1,12 +1,14 @@
 """Joint trajectories for one column move, and their checks before they run.
 
-A move is a chain of rest-to-rest straight joint-space segments through the
-IK waypoints, each time-optimal under Baxter's joint velocity limits (a
-fraction of them) and an acceleration bound the PD actuators track well, held
-in one Drake `PiecewisePolynomial.CubicHermite`. The arm stops exactly at the
-pick and the release, which is what makes the release accurate. The whole trajectory is then
-sampled and every sample's distance to the board, table and feeder is asked
-from SceneGraph.
+A move is a chain of straight joint-space segments through the IK waypoints,
+each time-optimal rest-to-rest under Baxter's joint velocity limits (a
+fraction of them) and an acceleration bound the PD actuators track well. At
+the via points (lift, hover, retreat) consecutive segments overlap, which cuts
+the corner a little; the arm still stops exactly at the pick and the release,
+which is what makes the release accurate. The sum is held exactly in one Drake
+`PiecewisePolynomial.CubicHermite`. The whole trajectory is then sampled and
+every sample's distance to the board, table and feeder (and the arm's to the
+rest of the robot) is asked from SceneGraph before it may run.
 """
 from __future__ import annotations
 
