@@ -37,7 +37,7 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--no-pictures", action="store_true",
                    help="show question boards as text instead of rendered pictures")
     p.add_argument("--picture-width", type=int, default=None,
-                   help="picture width in characters (default: fits the terminal, at most 64)")
+                   help="picture width in characters (default: fits the terminal, at most 56)")
     p.add_argument("--pictures-dir", type=Path, default=None,
                    help="where question pictures are saved (default: in the data directory)")
 
@@ -79,7 +79,8 @@ def _settings(args: argparse.Namespace, rules_path: Path, pictures: bool) -> Any
     if args.budget < 1:
         raise ValueError(f"--budget must be at least 1, got {args.budget}")
     folder = args.pictures_dir or pictures_dir() / time.strftime("%Y%m%d-%H%M%S")
-    width = args.picture_width or max(16, min(64, shutil.get_terminal_size().columns - 2))
+    # room for the board in letters (18 columns) beside the picture
+    width = args.picture_width or max(16, min(56, shutil.get_terminal_size().columns - 20))
     return Settings(rules_path=rules_path, budget=args.budget, pictures=pictures,
                     picture_width=width, pictures_dir=folder,
                     time_limit=args.time_limit, default_level=args.level, seed=args.seed)

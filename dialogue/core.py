@@ -181,6 +181,7 @@ class Dialogue:
         self._resume: Phase | None = None
         self.rng = random.Random(settings.seed)
         self._picture_count = 0
+        self._last_picture: tuple[Path, np.ndarray] | None = None
 
     # -- speaking ------------------------------------------------------------
     def say(self, text: str) -> None:
@@ -453,10 +454,9 @@ class Dialogue:
             return
         if low == "show":
             if self.settings.pictures:
-                path, image = self._picture(None, "board")
-                self.say(self._halfblocks(image))
-                self.robot(f"(picture saved to {path})")
-            self._show_demo_board()
+                self._show_picture(None, "board", self.demo_board)
+            else:
+                self._show_demo_board()
             return
         if low == "clear":
             self.body.clear_board()
@@ -591,9 +591,7 @@ class Dialogue:
 
     def _show_question(self, q: Any, again: bool = False) -> None:
         if self.settings.pictures:
-            path = self._picture(q.board, f"question-{self.asked:02d}")
-            self.say(self._halfblocks(path[1]))
-            self.robot(f"(picture saved to {path[0]})")
+            self._show_picture(q.board, f"question-{self.asked:02d}", q.board, reuse=again)
         else:
             self._show_board(q.board)
         change = q.change
@@ -612,6 +610,14 @@ class Dialogue:
         path = folder / f"{self._picture_count:03d}-{stem}.png"
         cv2.imwrite(str(path), cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_RGB2BGR))
         return path, image
+
+    def _show_picture(self, board: Board | None, stem: str, beside_it: Board, reuse: bool = False) -> None:
+        """The person's view (Drake render) as half-blocks, the board in letters beside it, the PNG path."""
+        if not (reuse and self._last_picture and self._last_picture[0].name.endswith(f"{stem}.png")):
+            self._last_picture = self._picture(board, stem)
+        path, image = self._last_picture
+        self.say(side_by_side(self._halfblocks(image), board_text(beside_it), self.settings.picture_width))
+        self.robot(f"(picture saved to {path})")
 
     def _halfblocks(self, image: np.ndarray) -> str:
         from c4drake.render import to_halfblocks
@@ -633,10 +639,9 @@ class Dialogue:
         example = self.example = self.learner.example_board()
         self.robot("For example, this would be a win:")
         if self.settings.pictures:
-            path, image = self._picture(example, "example")
-            self.say(self._halfblocks(image))
-            self.robot(f"(picture saved to {path})")
-        self._show_board(example)
+            self._show_picture(example, "example", example)
+        else:
+            self._show_board(example)
         unsure = list(self.learner.unconfirmed() or [])
         if unsure:
             self.robot("I ran out of questions before I could check: " + "; ".join(map(str, unsure)) + ".")
@@ -854,6 +859,15 @@ def board_text(board: Board, highlight: Iterable[tuple[int, int]] = ()) -> str:
     lines = board.pretty(colour=False, highlight=highlight).splitlines()
     body = ["".join(_LETTER.get(ch, ch) for ch in line) for line in lines[:-2]]
     return "\n".join(body + lines[-2:])
+
+
+def side_by_side(left: str, right: str, left_width: int, gap: int = 3) -> str:
+    """Two blocks of terminal text next to each other, ``right`` centred on ``left``'s height."""
+    a, b = left.splitlines(), right.splitlines()
+    top = max(0, (len(a) - len(b)) // 2)
+    b = [""] * top + b
+    a = a + [" " * left_width] * (len(b) - len(a))
+    return "\n".join(la + " " * gap + (b[i] if i < len(b) else "") for i, la in enumerate(a))
 
 
 def unique_name(name: str, taken: set[str]) -> str:
