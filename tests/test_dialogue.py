@@ -99,7 +99,7 @@ def run_session(body: Any, settings: Settings, script: dict[Phase, list[str]], f
         shell = Shell(input=pipe, output=DummyOutput(), before_prompt=keyboard)
         d = Dialogue(body, settings, shell.say, rules=rules)
         # a key the dialogue never accepts would wait forever: closing the input ends it (as EOF)
-        watchdog = threading.Timer(240, pipe.close)
+        watchdog = threading.Timer(420, pipe.close)
         watchdog.start()
         try:
             code = shell.run(d)

@@ -4,7 +4,7 @@ from __future__ import annotations
 from c4drake.board import RED, YELLOW, Board
 from c4drake.cli_dialogue import dialogue_argv
 from c4drake.rules import Condition, standard
-from dialogue.core import board_text, parse_drop, parse_level, win_words, yes_no
+from dialogue.core import board_text, parse_drop, parse_level, side_by_side, win_words, yes_no
 from dialogue.person import drop_lines
 
 
@@ -56,3 +56,8 @@ def test_board_text_reads_without_colour() -> None:
     board = Board.from_moves("3344")
     plain = re.sub(r"\x1b\[[0-9;]*m", "", board_text(board, [board.history[-1]]))
     assert plain.splitlines()[-4:-2] == ["|· · · R R · ·|", "|· · · Y Y · ·|"]
+
+
+def test_side_by_side_centres_the_right_block() -> None:
+    joined = side_by_side("aaaa\nbbbb\ncccc\ndddd", "XY\nZW", 4, gap=1).splitlines()
+    assert joined == ["aaaa ", "bbbb XY", "cccc ZW", "dddd "]
