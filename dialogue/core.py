@@ -27,6 +27,7 @@ from c4drake.board import NAME, RED, YELLOW, Board, BoardError, other
 from c4drake.rules import Condition, RuleSet
 
 from .body import Body
+from .progress import Answer, Progress, forget, progress_path
 
 Say = Callable[[str], None]
 
@@ -50,11 +51,12 @@ class Phase(enum.Enum):
     STARTER = "who starts"
     MOVE = "playing"
     AGAIN = "again?"
+    RESUME = "go on from last time?"
     QUIT_ASK = "quit?"
     DONE = "goodbye"
 
 
-YES_NO_PHASES = {Phase.TURNS, Phase.SEEN, Phase.QUESTION, Phase.STATE_BACK, Phase.ANOTHER,
+YES_NO_PHASES = {Phase.RESUME, Phase.TURNS, Phase.SEEN, Phase.QUESTION, Phase.STATE_BACK, Phase.ANOTHER,
                  Phase.PLAY_OFFER, Phase.AGAIN, Phase.QUIT_ASK}
 
 
@@ -182,6 +184,8 @@ class Dialogue:
         self.rng = random.Random(settings.seed)
         self._picture_count = 0
         self._last_picture: tuple[Path, np.ndarray] | None = None
+        self.progress_file = progress_path(settings.rules_path)
+        self.progress: Progress | None = None
 
     # -- speaking ------------------------------------------------------------
     def say(self, text: str) -> None:
@@ -240,7 +244,74 @@ class Dialogue:
             self.robot(f"(That file exists already; I will keep the old one as "
                        f"{self.settings.rules_path.name}.bak when I first save.)")
         self.robot("You can type 'help' at any time.")
+        last = Progress.load(self.progress_file)
+        if last is not None:
+            self.progress = last
+            self._ask_resume()
+            return
         self._ask_players()
+
+    # -- going on from a session that stopped mid-questions ----------------------
+    def _ask_resume(self) -> None:
+        assert self.progress is not None
+        self.phase = Phase.RESUME
+        n = len(self.progress.answers)
+        known = self._saved_rules()
+        self.robot(f"Last time we stopped while I was learning a way to win from this board "
+                   f"(you had answered {n} question{'s' if n != 1 else ''}):")
+        self._show_board(self.progress.demo)
+        if known is not None:
+            self.robot(f"and you had taught me {len(known.conditions)} other way(s) to win before it.")
+        self.robot("Shall we go on from there?")
+
+    def _saved_rules(self) -> RuleSet | None:
+        try:
+            return RuleSet.load(self.settings.rules_path) if self.settings.rules_path.exists() else None
+        except ValueError:
+            return None
+
+    def _on_resume(self, text: str) -> None:
+        ans = yes_no(text)
+        if ans is None:
+            self.robot("Please answer y or n: shall we go on from where we stopped?")
+            return
+        progress, self.progress = self.progress, None
+        forget(self.progress_file)
+        if not ans or progress is None:
+            self.robot("All right, we start afresh.")
+            self._ask_players()
+            return
+        self.rules = self._saved_rules()
+        self.saved_to = self.settings.rules_path if self.rules is not None else None  # the same file goes on
+        self._resume_learning(progress)
+
+    def _resume_learning(self, progress: Progress) -> None:
+        """Replay the saved answers into a new learner (it is deterministic), then ask the next question."""
+        demo = progress.demo
+        self.demo_board, self.seen, self.drops = demo.copy(), demo.copy(), []
+        if not self._make_learner(demo):
+            return
+        self.progress = Progress(demo.copy())
+        for a in progress.answers:
+            q = self.learner.next_question()
+            if q is None or q.board.to_text() != a.board or q.player != a.player:
+                self.robot("I could not replay your answers exactly, so let's do this way to win again.")
+                self._start_demonstration()
+                return
+            self.learner.answer(q, a.yes)
+            self.asked += 1
+            self.progress.answers.append(a)
+        self._keep_progress()
+        self.robot(f"I remember your {len(progress.answers)} answer(s). Let's go on.")
+        self._next_question()
+
+    def _keep_progress(self) -> None:
+        if self.progress is None:
+            return
+        try:
+            self.progress.save(self.progress_file)
+        except OSError as e:
+            self.robot(f"(I could not keep my notes in {self.progress_file}: {e.strerror or e})")
 
     # -- the input loop's entry points ---------------------------------------
     def handle(self, line: str) -> None:
@@ -264,7 +335,7 @@ class Dialogue:
             Phase.QUESTION: self._on_question, Phase.STATE_BACK: self._on_state_back,
             Phase.ANOTHER: self._on_another, Phase.PLAY_OFFER: self._on_play_offer,
             Phase.LEVEL: self._on_level, Phase.STARTER: self._on_starter,
-            Phase.MOVE: self._on_move, Phase.AGAIN: self._on_again,
+            Phase.MOVE: self._on_move, Phase.AGAIN: self._on_again, Phase.RESUME: self._on_resume,
         }[self.phase]
         try:
             handler(text)
@@ -298,8 +369,12 @@ class Dialogue:
     # -- saving ---------------------------------------------------------------
     def save(self) -> Path | None:
         """Write every confirmed condition (atomically); say where. Nothing to save: say so."""
+        if self.progress is not None and self.progress_file.exists():
+            self.robot(f"My notes on the way to win we are working on are in {self.progress_file}; "
+                       "next time I will offer to go on from there.")
         if self.rules is None or not self.rules.conditions:
-            self.robot("I haven't learned a way to win yet, so there is nothing to save.")
+            if self.progress is None:
+                self.robot("I haven't learned a way to win yet, so there is nothing to save.")
             return None
         path = self.settings.rules_path
         try:
@@ -370,6 +445,8 @@ class Dialogue:
                 self.robot(f"Your move: which column? (you play {NAME[self.game.person]})")
         elif p is Phase.AGAIN:
             self.robot("Again?")
+        elif p is Phase.RESUME:
+            self._ask_resume()
 
     def _help(self) -> None:
         common = "'help' shows this, 'quit' stops (I save first), Ctrl-C asks to stop, Ctrl-D saves and ends."
@@ -434,6 +511,8 @@ class Dialogue:
     # -- demonstration ----------------------------------------------------------
     def _start_demonstration(self) -> None:
         self.phase = Phase.DEMONSTRATE
+        self.progress = None
+        forget(self.progress_file)
         rows, cols = (self.rules.rows, self.rules.columns) if self.rules else (6, 7)
         self.demo_board = Board(rows, cols)
         self.drops = []
@@ -564,7 +643,7 @@ class Dialogue:
         self._start_learning(self.seen)
 
     # -- questions ------------------------------------------------------------
-    def _start_learning(self, demo: Board) -> None:
+    def _make_learner(self, demo: Board) -> bool:
         from c4drake.learner import ConditionLearner
 
         known = self.rules if self.rules and self.rules.conditions else None
@@ -574,8 +653,15 @@ class Dialogue:
             self.phase = Phase.DEMONSTRATE
             self.robot(f"I can't learn from that board: {e}")
             self.robot("Please change it ('undo', 'clear', drops) and say 'done' again.")
-            return
+            return False
         self.asked = 0
+        return True
+
+    def _start_learning(self, demo: Board) -> None:
+        if not self._make_learner(demo):
+            return
+        self.progress = Progress(demo.copy())
+        self._keep_progress()
         self.robot("Thank you. Now I will ask you some questions about other boards.")
         self._next_question()
 
@@ -630,6 +716,9 @@ class Dialogue:
             self.robot(f"Please answer y or n: {self.question.text}")
             return
         self.learner.answer(self.question, ans)
+        if self.progress is not None:
+            self.progress.answers.append(Answer(self.question.board.to_text(), self.question.player, ans))
+            self._keep_progress()
         self._next_question()
 
     def _state_back(self) -> None:
@@ -663,7 +752,9 @@ class Dialogue:
         base = self.rules or RuleSet([], self.demo_board.rows, self.demo_board.columns)
         cond.name = unique_name(cond.name, {c.name for c in base.conditions})
         self.rules = RuleSet([*base.conditions, cond], base.rows, base.columns, base.extra)
-        self.save()
+        if self.save() is not None:
+            self.progress = None
+            forget(self.progress_file)
         self.phase = Phase.ANOTHER
         self.robot("Is there another way to win?")
 

@@ -82,6 +82,8 @@ class SimulatedPerson:
             return "y" if d.games_played < self.games else "n"
         if p is Phase.QUIT_ASK:
             return "y"
+        if p is Phase.RESUME:
+            return "n"  # a demo starts afresh
         return "quit"
 
     def _move(self, d: Dialogue) -> int:

@@ -22,6 +22,7 @@ from c4drake.board import Board
 from c4drake.rules import RuleSet, standard
 from c4drake.teacher import same_meaning
 from dialogue.core import Dialogue, Phase, Settings
+from dialogue.progress import progress_path
 from dialogue.shell import Shell
 
 from conftest import random_board
@@ -128,7 +129,8 @@ def truthful(truth: RuleSet) -> Reply:
         if d.phase is Phase.MOVE:  # a beginner: stacks chips in the leftmost open column
             return str(d.game.board.legal_moves()[0])
         return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.ANOTHER: "n", Phase.PLAY_OFFER: "y",
-                Phase.LEVEL: "1", Phase.STARTER: "me", Phase.AGAIN: "n", Phase.QUIT_ASK: "n"}.get(d.phase, "<EOF>")
+                Phase.LEVEL: "1", Phase.STARTER: "me", Phase.AGAIN: "n", Phase.QUIT_ASK: "n",
+                Phase.RESUME: "y"}.get(d.phase, "<EOF>")
 
     return reply
 
@@ -241,3 +243,26 @@ def test_demo_command_teaches_with_the_simulated_teacher(tmp_path: Path, capsys:
     assert "Can you please show me a way to win?" in printed and "Is this a win for" in printed
     assert "demo: 1 way(s) to win learned" in printed
     assert agree(RuleSet.load(out), COLUMN_TRUTH)
+
+
+def test_stopping_mid_questions_loses_nothing(robot: Any, tmp_path: Path) -> None:
+    rules_path = tmp_path / "rules.json"
+    settings = Settings(rules_path=rules_path, pictures=False, pictures_dir=tmp_path / "pictures")
+    truth = truthful(COLUMN_TRUTH)
+
+    def two_answers_then_eof(d: Dialogue) -> str:
+        return "<EOF>" if d.phase is Phase.QUESTION and d.asked > 2 else truth(d)
+
+    script = {Phase.DEMONSTRATE: ["3", "3", "3", "3", "done"]}
+    code, first, _ = run_session(robot, settings, script, two_answers_then_eof)
+    assert code == 0 and first.asked == 3 and not rules_path.exists()
+    assert progress_path(rules_path).exists()
+
+    code, d, keyboard = run_session(robot, settings, {Phase.ANOTHER: ["n"], Phase.PLAY_OFFER: ["n"]}, truth)
+    said = "\n".join(d.transcript)
+    assert code == 0 and d.finished
+    assert "Last time we stopped while I was learning a way to win" in said
+    assert "I remember your 2 answer(s)" in said and "Question 3:" in said and "Question 1:" not in said
+    assert not any(phase is Phase.DEMONSTRATE for phase, _ in keyboard.typed)  # no second demonstration
+    assert agree(RuleSet.load(rules_path), COLUMN_TRUTH)
+    assert not progress_path(rules_path).exists()
