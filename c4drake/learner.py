@@ -191,19 +191,20 @@ class ConditionLearner:
         for clear in ([keep_clear + soft_clear, keep_clear] if soft_clear else [keep_clear]):
             for support, most in ((RED, 3), (0, 1), (YELLOW, 1)):
                 for pairs in range(most + 1):
-                    board = self._compose_once(assign, clear, variant, support, pairs)
-                    if good(board):
-                        return board
+                    for lead in (False, True):  # yellow moves first, so one extra yellow can help
+                        board = self._compose_once(assign, clear, variant, support, pairs, lead=lead)
+                        if good(board):
+                            return board
         # random supports and fillers (seeded by the request, so sessions replay exactly)
         rng = random.Random(hash((tuple(sorted(assign.items())), variant)) & 0xFFFFFFFF)
         for _ in range(tries):
-            board = self._compose_once(assign, keep_clear, variant, -1, rng.randint(0, 2), rng)
+            board = self._compose_once(assign, keep_clear, variant, -1, rng.randint(0, 2), rng, lead=rng.random() < 0.5)
             if good(board):
                 return board
         return None
 
     def _compose_once(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
-                      support: int, pairs: int, rng: random.Random | None = None) -> Board | None:
+                      support: int, pairs: int, rng: random.Random | None = None, lead: bool = False) -> Board | None:
         rows, cols = self.rows, self.columns
         fixed: dict[Cell, int] = {}
         for (r, c), v in assign.items():
@@ -229,6 +230,11 @@ class ConditionLearner:
         heights = [int(np.count_nonzero(grid[:, c])) for c in range(cols)]
         ny, nr = int((grid == YELLOW).sum()), int((grid == RED).sum())
         fillers = [YELLOW, RED] * pairs + [YELLOW] * max(0, nr - ny) + [RED] * max(0, ny - nr - 1)
+        if lead:
+            if ny + fillers.count(YELLOW) == nr + fillers.count(RED):
+                fillers.append(YELLOW)
+            else:
+                return None
         clear = set(keep_clear) | {p for p, v in fixed.items() if v == EMPTY}
         busy = {c for _, c in fixed} | {c for _, c in clear}
         for colour in fillers:
@@ -524,7 +530,7 @@ class ConditionLearner:
         _, inside = self.vs.evaluate_at(self._compose_plain(chips), YELLOW, e_req, (0, 0))
         if (inside[:, None, :] & alive).any():
             return
-        for x in tests[:4]:
+        for x in tests[:3]:
             for reds in ([open_red, []] if open_red else [[]]):
                 for dr, dc in offsets:
                     if not x and not reds and (dr, dc) == (0, 0):
@@ -540,7 +546,7 @@ class ConditionLearner:
                     if any(not (0 <= r + dr < self.rows and 0 <= c + dc < self.columns)
                            for r, c in set(self.e_req) | self.e_open):
                         continue
-                    for v in (4, 5, 0, 1, 2, 3):
+                    for v in ((4, 5, 0, 1, 2, 3) if fill else (0,)):
                         base = dict(chips)
                         removed, turned = self._red_change(base, reds)
                         base |= self._fill_colours(fill, v) if fill else {}
@@ -552,7 +558,7 @@ class ConditionLearner:
                             _, sp = self.vs.evaluate_at(b, YELLOW, e_req, at)
                             return not (sp[:, None, :] & alive).any()
 
-                        board = self._compose(assign, clear, 0, accept=clean, tries=12 if v == 3 else 0)
+                        board = self._compose(assign, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
                         if board is None:
                             continue
                         kinds: list[str] = []
