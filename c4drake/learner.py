@@ -189,7 +189,9 @@ class ConditionLearner:
             return board is not None and not self._known_win(board, player) and (accept is None or accept(board))
 
         for clear in ([keep_clear + soft_clear, keep_clear] if soft_clear else [keep_clear]):
-            for support, most in ((RED, 3), (0, 1), (YELLOW, 1)):
+            # supports take the colour of the player not asked about, so they add to no pattern of theirs
+            them = RED if player == YELLOW else YELLOW
+            for support, most in ((them, 3), (0, 1), (3 - them, 1)):
                 for pairs in range(most + 1):
                     for lead in (False, True):  # yellow moves first, so one extra yellow can help
                         board = self._compose_once(assign, clear, variant, support, pairs, lead=lead)
@@ -423,42 +425,54 @@ class ConditionLearner:
                                          ("count", p)), variant
 
     def _red_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
+        """Red chips taken away (or turned yellow under other chips): all the doubtful ones,
+        else two halves that can both be asked (so a "yes" to one leaves an askable rest)."""
         if "p2_actions" not in self.types:
             return
         ny = len(self.yellow)
         open_red = [p for i, p in enumerate(self.red) if self.vs.bit_status(ny + i) == "open"]
         if not open_red:
             return
-        groups = [open_red]
-        if len(open_red) > 1:
-            half = (len(open_red) + 1) // 2
-            groups += [open_red[:half], open_red[half:]]
-        groups += [[p] for p in open_red if len(open_red) > 2]
-        seen = set()
-        for group in groups:
-            key = tuple(group)
-            if key in seen:
-                continue
-            seen.add(key)
-            assign = self._demo_assign()
-            removed, turned = [], []
-            for r, c in sorted(group, reverse=True):
-                above = any(assign.get((rr, c), EMPTY) != EMPTY for rr in range(r + 1, self.rows))
-                if above:
-                    assign[(r, c)] = YELLOW
-                    turned.append((r, c))
-                else:
-                    assign[(r, c)] = EMPTY
-                    removed.append((r, c))
-            board = self._compose(assign, sorted(self.e_req), variant, soft_clear=sorted(self.e_open))
-            if board is None:
-                continue
-            words = []
-            if removed:
-                words.append(f"I took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
-            if turned:
-                words.append(f"I changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
-            yield self._question(("p2_actions",), board, YELLOW, " and ".join(words), ("red", key)), variant
+        built: dict[tuple, Question | None] = {}
+
+        def build(group: Sequence[Cell]) -> Question | None:
+            key = tuple(sorted(group))
+            if key not in built:
+                assign = self._demo_assign()
+                removed, turned = self._red_change(assign, group)
+                board = self._compose(assign, sorted(self.e_req), variant, soft_clear=sorted(self.e_open))
+                q = None
+                if board is not None:
+                    words = []
+                    if removed:
+                        words.append(f"I took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
+                    if turned:
+                        words.append(f"I changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
+                    q = self._question(("p2_actions",), board, YELLOW, " and ".join(words), ("red", key))
+                built[key] = q
+            return built[key]
+
+        whole = build(open_red)
+        if whole is not None:
+            yield whole, variant
+        if len(open_red) < 2:
+            return
+        half = (len(open_red) + 1) // 2
+        splits = [(open_red[:half], open_red[half:]), (open_red[::2], open_red[1::2]),
+                  ([p for p in open_red if p[1] % 2 == 0], [p for p in open_red if p[1] % 2]),
+                  ([p for p in open_red if p[0] % 2 == 0], [p for p in open_red if p[0] % 2])]
+        usable = [(a, b) for a, b in splits if a and b]
+        both = [(a, b) for a, b in usable if build(a) is not None and build(b) is not None]
+        for a, b in (both[:1] or usable):
+            for part in (a, b):
+                q = build(part)
+                if q is not None:
+                    yield q, variant
+        if not both and len(open_red) > 2:
+            for p in open_red:
+                q = build([p])
+                if q is not None:
+                    yield q, variant
 
     def _empty_tests(self) -> list[frozenset]:
         """Sets of open empty cells to fill, largest first: everything (expected yes), else
