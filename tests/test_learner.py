@@ -87,7 +87,7 @@ def test_standard_plus_a_house_rule() -> None:
     truth = RuleSet(standard().conditions + [Condition("square", SQUARE)])
     learned, report = _learn(truth)
     assert agreement(truth, learned, boards=10000, games=300, seed=4).ok
-    assert all(c["questions"] <= 15 for c in report["conditions"])
+    assert all(c["questions"] <= 11 for c in report["conditions"])
     assert len(learned.conditions) == 5
 
 

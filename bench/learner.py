@@ -1,0 +1,89 @@
+"""Learner figures: questions per family, CPU per condition, exact agreement, noise.
+
+Run: python bench/learner.py [--quick]
+Prints, per family of truths, the mean and max questions per learned condition,
+CPU seconds per condition, how many were learned exactly (10,000 boards and
+300 random games each, both players) and how many stated-back conditions the
+teacher rejected; then the noisy-teacher recovery rate.
+"""
+from __future__ import annotations
+
+import argparse
+import random
+import sys
+import time
+from pathlib import Path
+from statistics import mean
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from c4drake.board import YELLOW  # noqa: E402
+from c4drake.experiments import agreement, random_pattern  # noqa: E402
+from c4drake.learner import teach  # noqa: E402
+from c4drake.rules import Condition, RuleSet, standard  # noqa: E402
+from c4drake.teacher import SimulatedTeacher  # noqa: E402
+
+ROW4 = ((0, 0, "own"), (0, 1, "own"), (0, 2, "own"), (0, 3, "own"))
+SQUARE = ((0, 0, "own"), (0, 1, "own"), (1, 0, "own"), (1, 1, "own"))
+
+
+def families(quick: bool) -> dict[str, list[RuleSet]]:
+    st = standard()
+    rng = random.Random(11)
+    variants = [
+        RuleSet([Condition("bottom-row", ROW4, tuple((0, c) for c in range(7)))]),
+        RuleSet([Condition("col3", ((0, 0, "own"), (1, 0, "own"), (2, 0, "own")), tuple((r, 3) for r in range(6)))]),
+        RuleSet([Condition("corner", SQUARE, ((0, 0),))]),
+        RuleSet([Condition("yrry", ((0, 0, "own"), (0, 1, "other"), (0, 2, "other"), (0, 3, "own")))]),
+        RuleSet([Condition("capped", ((0, 0, "own"), (1, 0, "own"), (2, 0, "own"), (3, 0, "empty")))]),
+        RuleSet([Condition("gap", ((0, 0, "own"), (0, 1, "own"), (0, 2, "empty"), (0, 3, "own")))]),
+        RuleSet([Condition("y-diag3", ((0, 0, "own"), (1, 1, "own"), (2, 2, "own")), "any", (YELLOW,))]),
+    ]
+    return {
+        "standard, each alone": [RuleSet([c]) for c in st.conditions],
+        "standard, one session": [st],
+        "variant kinds": variants,
+        "standard + house rule": [RuleSet(st.conditions + [Condition("square", SQUARE)])],
+        "random patterns": [RuleSet([random_pattern(rng, f"p{i}")]) for i in range(10 if quick else 50)],
+    }
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="fewer seeds, patterns and boards")
+    ap.add_argument("--seeds", type=int, default=3, help="teacher seeds per truth (default 3)")
+    args = ap.parse_args()
+    seeds = 1 if args.quick else args.seeds
+    boards, games = (2000, 50) if args.quick else (10000, 300)
+    print(f"{'family':24}{'conds':>6}{'q mean':>8}{'q max':>7}{'cpu s/cond':>12}{'exact':>9}{'rejected':>10}")
+    for name, truths in families(args.quick).items():
+        qs, cpu, exact, total, rejected = [], 0.0, 0, 0, 0
+        for i, truth in enumerate(truths):
+            for seed in range(seeds if name != "random patterns" else 1):
+                t0 = time.process_time()
+                learned, report = teach(SimulatedTeacher(truth, seed=seed + i))
+                cpu += time.process_time() - t0
+                qs += [c["questions"] for c in report["conditions"]]
+                rejected += report["rejected"]
+                exact += agreement(truth, learned, boards, games, seed=seed + i).ok
+                total += 1
+        n = max(len(qs), 1)
+        print(f"{name:24}{len(qs):>6}{mean(qs):>8.2f}{max(qs):>7}{cpu / n:>12.3f}{f'{exact}/{total}':>9}{rejected:>10}")
+    print(f"(exact = learned rules agree with the truth on {boards} boards and in {games} random games)")
+    for noise in (0.05, 0.1):
+        ok = n = flips = q = 0
+        for seed in range(5 if args.quick else 20):
+            truth = RuleSet([standard().conditions[seed % 4]])
+            teacher = SimulatedTeacher(truth, seed=seed, noise=noise)
+            learned, report = teach(teacher)
+            ok += agreement(truth, learned, 2000, 50, seed).ok
+            n += 1
+            flips += teacher.flipped
+            q += report["questions_total"]
+        print(f"noise {noise}: exact rule recovered in {ok}/{n} sessions; {flips} answers flipped; "
+              f"{q / n:.1f} questions per session (relearning after a rejected statement included)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
