@@ -307,6 +307,29 @@ class Engine:
                 lo = med + 1
         return lo * SCALE
 
+    def _solve_wdl(self, pos: _Position) -> tuple[int, int] | None:
+        """Win/draw/loss only (two null-window searches, far cheaper than exact plies),
+        with one column that keeps it (the loss case: the first column); None on timeout."""
+        k = self.k
+        value = None
+        for a, v in ((0, 1), (-1, 0)):
+            r = int(k.negamax(self.T, self.tt, self.cnt, self.ctrl, self.buf, pos.mine, pos.theirs, pos.p,
+                              pos.hts, pos.n, a, a + 1, EXACT_DEPTH, True))
+            if self._aborted():
+                return None
+            if r > a:
+                value = v
+                break
+        if value is None:
+            return -1, pos.legal[0]
+        a = 0 if value == 1 else -1
+        for c in pos.legal:
+            if self._move_value(pos, c, EXACT_DEPTH, a, a + 1) > a:
+                return value, c
+            if self._aborted():
+                return None
+        raise AssertionError("no move keeps the value the search proved")
+
     def _exact_best_moves(self, pos: _Position, score: int) -> list[int] | None:
         best = []
         for c in pos.legal:
@@ -395,43 +418,56 @@ class Engine:
         else:
             col = _pick(rng, best) if rng is not None else best[0]
         v = vals[col]
-        exact = abs(v) >= SCALE
-        value, plies = self._exact_from_score(v, pos.n) if exact else (None, None)
+        exact = abs(top) >= SCALE  # a win or loss inside the horizon is the position's true value
+        value, plies = self._exact_from_score(top, pos.n) if exact else (None, None)
         return Choice(col, value, exact, depth, int(self.cnt[0]), time.perf_counter() - t0, best, None, plies, v)
 
     def _strong(self, pos: _Position, t0: float, rng: Any, level: str | int) -> Choice:
-        """Levels 5 and perfect: an exact solve and iterative deepening share the limit.
+        """Levels 5 and perfect: a win/draw/loss solve and iterative deepening share the limit.
 
-        Far from the end (over 30 empty cells) perfect deepens first, since an
-        exact solve rarely finishes there, and tries the exact solve last.
+        A proven win or draw is kept with a move that keeps it (any such move
+        does: the game is finite). In a proven loss, and when the solve does not
+        finish, the deepening's move is played, which gives a weaker opponent
+        the most chances to go wrong. Perfect spends 70% on the solve, or, with
+        over 34 empty cells, where a solve rarely finishes, deepens first.
         """
         deadline = self.deadline
-        if level == "perfect" and self.cells - pos.n > 30:
+        found = None
+        for i, c in enumerate(pos.legal):  # a win on the spot needs no search
+            if self._move_value(pos, c, 1, -INF, INF) == SCALE * (self.cells - pos.n):
+                return Choice(c, 1, True, 1, int(self.cnt[0]) + i + 1, time.perf_counter() - t0, [c], None, 1,
+                              SCALE * (self.cells - pos.n))
+        if level == "perfect" and self.cells - pos.n > 34:
             self.ctrl[0] = t0 + 0.85 * (deadline - t0)
             found = self._deepen(pos, self.cells)
-            if found is None or not found[3]:
-                self.ctrl[0] = deadline
-                self.cnt[1] = 0
-                solved = self._try_exact(pos, t0, rng)
-                if solved is not None:
-                    return solved
-            return self._from_deepening(pos, found, t0)
-        self.ctrl[0] = t0 + (0.7 if level == "perfect" else 0.25) * (deadline - t0)
-        solved = self._try_exact(pos, t0, rng)
-        if solved is not None:
-            return solved
-        self.ctrl[0] = deadline
+            if found is not None and found[3]:
+                return self._from_deepening(pos, found, t0)
+            self.ctrl[0] = deadline
+        else:
+            self.ctrl[0] = t0 + (0.7 if level == "perfect" else 0.25) * (deadline - t0)
         self.cnt[1] = 0
-        return self._from_deepening(pos, self._deepen(pos, self.cells), t0)
-
-    def _try_exact(self, pos: _Position, t0: float, rng: Any) -> Choice | None:
-        score = self._solve_exact(pos)
-        best = self._exact_best_moves(pos, score) if score is not None else None
-        if not best:
-            return None
-        value, plies = self._exact_from_score(score, pos.n)
-        return Choice(_pick(rng, best) if rng is not None else best[0], value, True, self.cells - pos.n,
-                      int(self.cnt[0]), time.perf_counter() - t0, best, None, plies, score)
+        wdl = self._solve_wdl(pos)
+        if wdl is not None and wdl[0] == 1:
+            # the rest of the limit looks for the fastest win, so the robot does not dawdle
+            self.ctrl[0] = deadline
+            score = self._solve_exact(pos)
+            best = self._exact_best_moves(pos, score) if score is not None else None
+            if best:
+                value, plies = self._exact_from_score(score, pos.n)
+                return Choice(_pick(rng, best) if rng is not None else best[0], value, True, self.cells - pos.n,
+                              int(self.cnt[0]), time.perf_counter() - t0, best, None, plies, score)
+        if wdl is not None and wdl[0] >= 0:
+            plies = self.cells - pos.n if wdl[0] == 0 else None
+            return Choice(wdl[1], wdl[0], True, self.cells - pos.n, int(self.cnt[0]), time.perf_counter() - t0,
+                          [wdl[1]], None, plies, 0)
+        if found is None:
+            self.ctrl[0] = deadline
+            self.cnt[1] = 0
+            found = self._deepen(pos, self.cells)
+        choice = self._from_deepening(pos, found, t0)
+        if wdl is not None and not choice.exact:
+            choice.value, choice.exact = -1, True
+        return choice
 
     def _from_deepening(self, pos: _Position, found: tuple[int, int, int, bool] | None, t0: float) -> Choice:
         col, v, d, exact = found if found is not None else (pos.legal[0], 0, 0, False)
@@ -475,7 +511,7 @@ class Engine:
         blocked = []
         for name, own, oth, emp in self.placement_names[1 - q]:
             if own & b and _one_away(own, oth, emp, pos.theirs, pos.mine) == b:
-                blocked.append((bin(own & pos.theirs).count("1") + bin(oth & pos.mine).count("1"), name))
+                blocked.append((bin(own & pos.theirs).count("1"), name))
         if blocked:
             count, name = max(blocked)
             return f"I had to block your {_WORDS.get(count, str(count))} in {_article(name)}"
