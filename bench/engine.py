@@ -7,7 +7,7 @@ Run: python bench/engine.py [--only verify,speed,time,match] [--games 100]
 verify  exact value, plies and best moves against the plain reference search
         (engine_reference) on 5 x 4, 6 x 5 and 4 x 5 boards for every test
         variant, and on standard 6 x 7 positions near the end.
-speed   nodes per second and time to the exact value of standard positions
+speed   nodes per second and time to the exact value (and to win/draw/loss alone) of standard positions
         with 12, 16, 20 and 24 moves played (positions from level-4 self-play
         after two random moves). Each value is verified by re-solving every
         child with a cold table: value == max over children of -child.
@@ -26,7 +26,7 @@ import time
 from concurrent.futures import ProcessPoolExecutor
 
 from c4drake.board import RED, YELLOW, Board, other
-from c4drake.engine import Engine, _normal_level
+from c4drake.engine import Engine, _normal_level, _Position
 from c4drake.engine_reference import VARIANTS, reference_solve, variant
 from c4drake.rules import RuleSet, standard
 
@@ -115,7 +115,7 @@ def speed() -> None:
     engine = Engine(rules)
     rng = random.Random(3)
     for played in (24, 20, 16, 12):
-        times, rates, ok = [], [], 0
+        times, rates, ok, wdl_times = [], [], 0, []
         k = 0
         while k < 8:
             found = self_play_position(engine, played, rng)
@@ -124,15 +124,24 @@ def speed() -> None:
             board, player = found
             k += 1
             engine.clear()
+            pos = _Position(engine, board, player)
+            t = engine._start(60)
+            wdl = engine._solve_wdl(pos)
+            wdl_times.append(time.perf_counter() - t)
+            engine.clear()
             a = engine.solve(board, player, 60)
             times.append(a.seconds)
             rates.append(a.nodes / max(a.seconds, 1e-6))
-            good = a.exact and consistent(rules, board, player, a.value, a.plies)
+            good = a.exact and consistent(rules, board, player, a.value, a.plies) and wdl is not None \
+                and wdl[0] == a.value
             ok += good
             print(f"   {''.join(str(c) for _, c in board.history):24s} value {a.value:+d} in {a.plies:2d} plies,"
-                  f" best {a.best_moves}, {a.nodes:9d} nodes, {a.seconds:6.3f} s{'' if good else '  NOT VERIFIED'}")
-        print(f"  {played} moves played: median {statistics.median(times):.3f} s, max {max(times):.3f} s,"
-              f" {statistics.median(rates) / 1e6:.2f} M nodes/s median; verified {ok}/{k}")
+                  f" best {a.best_moves}, {a.nodes:9d} nodes, {a.seconds:6.3f} s (win/draw/loss only"
+                  f" {wdl_times[-1]:6.3f} s){'' if good else '  NOT VERIFIED'}")
+        print(f"  {played} moves played: exact value+plies+all best moves median {statistics.median(times):.3f} s,"
+              f" max {max(times):.3f} s; win/draw/loss median {statistics.median(wdl_times):.3f} s,"
+              f" max {max(wdl_times):.3f} s; {statistics.median(rates) / 1e6:.2f} M nodes/s median;"
+              f" verified {ok}/{k}")
 
 
 def time_limits() -> None:

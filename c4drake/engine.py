@@ -13,12 +13,15 @@ Levels (``Engine.choose(level=...)``):
   move and the person's reply), leaves scored by the heuristic below, wins and
   losses inside those two plies seen exactly. No transposition table, no
   extra look-ahead; equal moves are broken by ``rng`` (centre first without).
+  The paper names no evaluation function; this one is ours.
 * ``1`` .. ``5`` -- gentle to strong: fixed depths 1, 2, 4 and 8, with random
   noise on the move values (and, at 1 and 2, an occasional random move) so a
-  child is not beaten the same way twice; 5 is iterative deepening over the
-  whole time limit after a short attempt at an exact solve.
-* ``"perfect"`` -- an exact solve first; if that does not finish inside most
-  of the limit, the strongest iterative-deepening search in what is left.
+  child is not beaten the same way twice; 5 spends a quarter of the limit on a
+  win/draw/loss solve and the rest on iterative deepening.
+* ``"perfect"`` -- a win/draw/loss solve on 70% of the limit (a proven win or
+  draw is kept, and the rest of the limit finds the fastest win); where that
+  does not finish, or the position is lost, the deepest iterative-deepening
+  search in the limit picks the move. Over 34 empty cells it deepens first.
 
 The heuristic counts, for each side, the placements still open (no cell
 spoiled by the wrong chip), weighted by how few cells each one still misses.

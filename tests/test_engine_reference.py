@@ -121,3 +121,20 @@ def test_paper_level_is_plain_depth_two_minimax(name):
         assert choice.score == top
         assert sorted(choice.best_moves) == sorted(c for c, v in vals.items() if v == top)
         assert choice.column in choice.best_moves
+
+
+@pytest.mark.parametrize("name", ["standard", "capped", "gap"])
+def test_perfect_keeps_the_value_of_the_position(name):
+    rules = variant(name, 5, 4)
+    engine = Engine(rules)
+    for board, player in random_positions(rules, 8, 6, seed=21):
+        value, _, _ = reference_solve(rules, board, player)
+        choice = engine.choose(board, player, level="perfect", time_limit=5)
+        assert choice.exact and choice.value == value
+        if value >= 0:  # a win or draw must survive the move
+            board.drop(choice.column, player)
+            res = rules.outcome_after_move(board)
+            after = {None: None, 0: 0}.get(res, 1 if res == player else -1)
+            if after is None:
+                after = -reference_solve(rules, board, other(player))[0]
+            assert after == value, (name, board.history)
