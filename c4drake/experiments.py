@@ -84,28 +84,19 @@ def random_grids(rng: np.random.Generator, n: int, rows: int = 6, cols: int = 7)
 
 
 def _settle(grid: np.ndarray, fixed: dict[tuple[int, int], int], rng: np.random.Generator) -> np.ndarray:
-    """Put ``fixed`` cells on a grid and repair gravity around them with random chips."""
+    """Put ``fixed`` cells (0 = must stay empty) on a random board and repair gravity:
+    random chips under fixed chips, nothing at or above a fixed empty cell."""
     rows, cols = grid.shape
     g = grid.copy()
-    for (r, c), v in fixed.items():
-        g[r, c] = v
     for c in range(cols):
-        empties_fixed = [r for (r, cc), v in fixed.items() if cc == c and v == 0]
-        cap = min(empties_fixed) if empties_fixed else rows
+        col_fixed = {r: v for (r, cc), v in fixed.items() if cc == c}
+        cap = min((r for r, v in col_fixed.items() if v == 0), default=rows)
+        top = max((r for r, v in col_fixed.items() if v), default=-1)
+        if top >= cap:
+            continue  # a chip over a required empty cell cannot stand: leave this column random
         g[cap:, c] = 0
-        chips_fixed = [r for (r, cc), v in fixed.items() if cc == c and v]
-        top = max(chips_fixed, default=-1)
-        for r in range(top):
-            if g[r, c] == 0:
-                g[r, c] = rng.integers(1, 3)
-        # nothing may float above a gap
-        h = 0
-        while h < rows and g[h, c]:
-            h += 1
-        g[h:, c] = 0
-        for (r, cc), v in fixed.items():
-            if cc == c and v and r >= h:
-                g[r, c] = v  # cannot happen: the cells below were filled
+        for r in range(top + 1):
+            g[r, c] = col_fixed.get(r) or g[r, c] or rng.integers(1, 3)
     return g
 
 

@@ -213,7 +213,7 @@ def branch_to_board(branch: Branch, protect: int = YELLOW) -> Board:
     return board
 
 
-def board_to_branch(board: Board, pad: bool = False) -> Branch:
+def board_to_branch(board: Board, pad: bool = False, effort: int = 20000) -> Branch:
     """Some alternating sequence from player 1 that produces exactly ``board``.
 
     With ``pad`` the sequence may contain unknown steps where a player has no
@@ -233,7 +233,7 @@ def board_to_branch(board: Board, pad: bool = False) -> Branch:
                             "but no column has a yellow chip at the bottom")
     order: list[int | None] | None = None if pad else _earliest_deadline_order(stacks, total)
     if order is None:
-        order = _search_order(stacks, total, pad)
+        order = _search_order(stacks, total, pad, effort)
     if order is None:
         raise GameTreeError("no alternating game from yellow gives this board: the chips' order in the columns "
                             "cannot alternate (e.g. a red chip under yellow's only chips)")
@@ -266,10 +266,14 @@ def _earliest_deadline_order(stacks: list[list[int]], total: int) -> list[int | 
     order: list[int | None] = []
     for t in range(total):
         player = YELLOW if t % 2 == 0 else RED
-        best, best_d = -1, total + 1
+        best, best_key, best_d = -1, None, total + 1
         for c, stack in enumerate(stacks):
-            if pos[c] < len(stack) and stack[pos[c]] == player and deadlines[c][pos[c]] < best_d:
-                best, best_d = c, deadlines[c][pos[c]]
+            i = pos[c]
+            if i < len(stack) and stack[i] == player:
+                # earliest deadline first; on a tie, the column that then offers the opponent a chip
+                key = (deadlines[c][i], 0 if i + 1 < len(stack) and stack[i + 1] != player else 1)
+                if best_key is None or key < best_key:
+                    best, best_key, best_d = c, key, deadlines[c][i]
         if best < 0 or best_d < t:
             return None
         order.append(best)
@@ -277,12 +281,13 @@ def _earliest_deadline_order(stacks: list[list[int]], total: int) -> list[int | 
     return order
 
 
-def _search_order(stacks: list[list[int]], total: int, pad: bool, limit: int = 400) -> list[int | None] | None:
+def _search_order(stacks: list[list[int]], total: int, pad: bool, limit: int = 20000) -> list[int | None] | None:
     """Depth-first search for an alternating order (unknown steps allowed with ``pad``)."""
     cols = len(stacks)
     dead: set[tuple[tuple[int, ...], int]] = set()
     order: list[int | None] = []
     budget = [limit]
+    order_cols = sorted(range(cols), key=lambda c: -len(stacks[c]))
 
     def search(pos: list[int], placed: int, pads: int) -> bool:
         if placed == total:
@@ -292,7 +297,7 @@ def _search_order(stacks: list[list[int]], total: int, pad: bool, limit: int = 4
             return False
         budget[0] -= 1
         player = YELLOW if (placed + pads) % 2 == 0 else RED
-        for c in sorted(range(cols), key=lambda c: pos[c] - len(stacks[c])):
+        for c in order_cols:
             if pos[c] < len(stacks[c]) and stacks[c][pos[c]] == player:
                 pos[c] += 1
                 order.append(c)
@@ -311,10 +316,11 @@ def _search_order(stacks: list[list[int]], total: int, pad: bool, limit: int = 4
     return order if search([0] * cols, 0, 0) else None
 
 
-def is_legal_position(board: Board) -> bool:
-    """True when some alternating game from an empty board reaches ``board``."""
+def is_legal_position(board: Board, effort: int = 20000) -> bool:
+    """True when some alternating game from an empty board reaches ``board``
+    (a small ``effort`` answers fast and may miss a few hard-to-order boards)."""
     try:
-        board_to_branch(board)
+        board_to_branch(board, effort=effort)
     except GameTreeError:
         return False
     return True

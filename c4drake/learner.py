@@ -266,7 +266,7 @@ class ConditionLearner:
             grid[heights[best], best] = colour
             heights[best] += 1
         board = Board.from_grid(grid)
-        return board if is_legal_position(board) else None
+        return board if is_legal_position(board, effort=150) else None
 
     def _compose_plain(self, chips: dict[Cell, int]) -> Board:
         """The chips with supports only (gravity, no turn-order repair): for quick checks."""
@@ -307,11 +307,9 @@ class ConditionLearner:
 
     def _question(self, kinds: tuple[str, ...], board: Board, player: int, change: str, form: tuple,
                   shift: int = 0, empty_test: Iterable[Cell] = ()) -> Question:
-        extra = board.count(YELLOW) + board.count(RED)
-        change_text = change
         return Question(kind=kinds[0], branch=board_to_branch(board), board=board, player=player,
                         calls=self._calls(board, shift), text=f"Is this a win for {NAME[player]}?",
-                        change=change_text, kinds=kinds, form=form, empty_test=frozenset(empty_test))
+                        change=change, kinds=kinds, form=form, empty_test=frozenset(empty_test))
 
     # -- evaluation helpers -----------------------------------------------------------
     def _evaluate(self, board: Board, player: int) -> Evaluation:
