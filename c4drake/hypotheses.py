@@ -50,7 +50,6 @@ class Evaluation:
 
     low: np.ndarray
     high: np.ndarray
-    spurious: np.ndarray  # [T, S]: matches somewhere other than where shown (low reading)
 
 
 class VersionSpace:
@@ -198,52 +197,22 @@ class VersionSpace:
         return ans, spurious
 
     def evaluate(self, board: Board, player: int, empty_low: list[Cell], empty_high: list[Cell]) -> Evaluation:
-        """Every hypothesis's answer to "is ``board`` a win for ``player``?"."""
-        rows, cols = self.rows, self.columns
-        g = board.grid
-
-        def pad(a: np.ndarray) -> np.ndarray:
-            p = np.zeros((3 * rows, 3 * cols), dtype=bool)
-            p[rows:2 * rows, cols:2 * cols] = a
-            return p
-
-        def sl(p: np.ndarray, r: int, c: int) -> np.ndarray:
-            return p[r + 1:r + 2 * rows, c + 1:c + 2 * cols]
-
-        own, oth, emp = pad(g == player), pad(g == other(player)), pad(g == 0)
-        M = np.zeros((2 * rows - 1, 2 * cols - 1), dtype=np.int64)
-        for i, (r, c) in enumerate(self.cells):
-            M |= sl(own if i < self.ny else oth, r, c).astype(np.int64) << i
-        ok_low = np.ones(M.shape, dtype=bool)
-        for r, c in empty_low:
-            ok_low &= sl(emp, r, c)
-        ok_high = ok_low.copy()
-        for r, c in empty_high:
-            ok_high &= sl(emp, r, c)
-        o_r, o_c = rows - 1, cols - 1
-        groups = np.full(M.shape, 3, dtype=np.int8)  # 0 origin, 1 same row, 2 same column, 3 other
-        groups[o_r, :] = 1
-        groups[:, o_c] = 2
-        groups[o_r, o_c] = 0
-        has_y = (M & self.ymask) != 0
+        """Every hypothesis's answer to "is ``board`` a win for ``player``?" (any placement)."""
+        o_r, o_c = self.rows - 1, self.columns - 1
         out = []
-        spurious = None
-        for ok in (ok_low, ok_high):
-            by_group = []
-            for gi in range(4):
-                masks = np.unique(M[(groups == gi) & ok & has_y])
-                y = np.zeros(self.S.shape, dtype=bool)
-                for m in masks:
-                    y |= (self.S & ~int(m)) == 0
-                by_group.append(y)
-            yes_t = np.stack([by_group[0], by_group[0] | by_group[1], by_group[0] | by_group[2],
-                              by_group[0] | by_group[1] | by_group[2] | by_group[3]])
-            if spurious is None:
-                spurious = np.stack([np.zeros_like(by_group[0]), by_group[1], by_group[2],
-                                     by_group[1] | by_group[2] | by_group[3]])
+        for empty in (empty_low, list(empty_low) + list(empty_high)):
+            M = self._match_masks(board, player, empty)
+            origin = self._subsets_of_any(M[o_r:o_r + 1, o_c:o_c + 1])
+            row, col, rest = M.copy(), M.copy(), M.copy()
+            row[:, :] = 0
+            row[o_r, :] = M[o_r, :]
+            col[:, :] = 0
+            col[:, o_c] = M[:, o_c]
+            yes_t = np.stack([origin, origin | self._subsets_of_any(row), origin | self._subsets_of_any(col),
+                              self._subsets_of_any(rest)])
             ans = np.zeros((4, 2, len(self.S)), dtype=bool)
             ans[:, BOTH] = yes_t
             if player == 1:
                 ans[:, YELLOW_ONLY] = yes_t
             out.append(ans)
-        return Evaluation(out[0], out[1], spurious)
+        return Evaluation(out[0], out[1])
