@@ -55,20 +55,22 @@ def main() -> int:
     args = ap.parse_args()
     seeds = 1 if args.quick else args.seeds
     boards, games = (2000, 50) if args.quick else (10000, 300)
-    print(f"{'family':24}{'conds':>6}{'q mean':>8}{'q max':>7}{'cpu s/cond':>12}{'exact':>9}{'rejected':>10}")
+    print(f"{'family':24}{'conds':>6}{'q mean':>8}{'q max':>7}{'cpu s/cond':>12}{'cpu max':>9}{'exact':>9}{'rejected':>10}")
     for name, truths in families(args.quick).items():
-        qs, cpu, exact, total, rejected = [], 0.0, 0, 0, 0
+        qs, cpu, exact, total, rejected, worst = [], 0.0, 0, 0, 0, 0.0
         for i, truth in enumerate(truths):
             for seed in range(seeds if name != "random patterns" else 1):
                 t0 = time.process_time()
                 learned, report = teach(SimulatedTeacher(truth, seed=seed + i))
-                cpu += time.process_time() - t0
+                dt = time.process_time() - t0
+                cpu += dt
+                worst = max(worst, dt / max(len(report["conditions"]) + report["rejected"], 1))
                 qs += [c["questions"] for c in report["conditions"]]
                 rejected += report["rejected"]
                 exact += agreement(truth, learned, boards, games, seed=seed + i).ok
                 total += 1
         n = max(len(qs), 1)
-        print(f"{name:24}{len(qs):>6}{mean(qs):>8.2f}{max(qs):>7}{cpu / n:>12.3f}{f'{exact}/{total}':>9}{rejected:>10}")
+        print(f"{name:24}{len(qs):>6}{mean(qs):>8.2f}{max(qs):>7}{cpu / n:>12.3f}{worst:>9.2f}{f'{exact}/{total}':>9}{rejected:>10}")
     print(f"(exact = learned rules agree with the truth on {boards} boards and in {games} random games)")
     for noise in (0.05, 0.1):
         ok = n = flips = q = 0
