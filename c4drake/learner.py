@@ -191,12 +191,19 @@ class ConditionLearner:
         for clear in ([keep_clear + soft_clear, keep_clear] if soft_clear else [keep_clear]):
             # supports take the colour of the player not asked about, so they add to no pattern of theirs
             them = RED if player == YELLOW else YELLOW
+            best, best_clutter = None, None
             for support, most in ((them, 3), (0, 1), (3 - them, 1)):
                 for pairs in range(most + 1):
                     for lead in (False, True):  # yellow moves first, so one extra yellow can help
                         board = self._compose_once(assign, clear, variant, support, pairs, lead=lead)
                         if good(board):
-                            return board
+                            clutter = self._clutter(board, assign)
+                            if clutter == 0:
+                                return board
+                            if best_clutter is None or clutter < best_clutter:
+                                best, best_clutter = board, clutter
+            if best is not None:
+                return best
         # random supports and fillers (seeded by the request, so sessions replay exactly)
         rng = random.Random(hash((tuple(sorted(assign.items())), variant)) & 0xFFFFFFFF)
         for _ in range(tries):
@@ -204,6 +211,27 @@ class ConditionLearner:
             if good(board):
                 return board
         return None
+
+    def _clutter(self, board: Board, assign: dict[Cell, int]) -> int:
+        """How many same-colour 2x2 blocks and lines of three the added chips (supports,
+        fillers) take part in: a person's unlearned ways to win hide in such shapes."""
+        g = board.grid
+        rows, cols = self.rows, self.columns
+        count = 0
+        for r, c in board.chips():
+            if (r, c) in assign:
+                continue
+            v = g[r, c]
+            for r0 in (r - 1, r):
+                for c0 in (c - 1, c):
+                    if 0 <= r0 < rows - 1 and 0 <= c0 < cols - 1 and (g[r0:r0 + 2, c0:c0 + 2] == v).all():
+                        count += 1
+            for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+                for k in (-2, -1, 0):
+                    cells = [(r + (k + i) * dr, c + (k + i) * dc) for i in range(3)]
+                    if all(0 <= rr < rows and 0 <= cc < cols and g[rr, cc] == v for rr, cc in cells):
+                        count += 1
+        return count
 
     def _compose_once(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
                       support: int, pairs: int, rng: random.Random | None = None, lead: bool = False) -> Board | None:
