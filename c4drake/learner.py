@@ -11,13 +11,20 @@ that alternating play from an empty board can reach).
 What is learned (see ``hypotheses``): which demonstrated chips matter (yellow
 = own, red = other), which nearby empty cells must stay empty, where the
 pattern may be placed and whether red wins the same way. The version space of
-hypotheses consistent with the answers is kept exactly; a question is only
-asked when some remaining hypotheses say yes and others no. General questions
-whose expected answer is yes come first (a whole translation with the colours
-swapped; all red chips taken away; every nearby empty cell filled); a "no" is
-split into smaller questions. Answers that contradict every remaining
-hypothesis (a mistaken or noisy teacher) are detected and the question is
-asked again with another board.
+hypotheses consistent with the answers is kept exactly (chips, placement and
+winners explicitly; empty cells by group tests, and every earlier answer is
+read again whenever those settle more cells); a question is only asked when
+some remaining hypotheses say yes and others no, weighted by a prior that
+demonstrated yellow chips matter and red ones are supports. The paper's order
+is kept: first a combined placement-and-colour question expected to be "yes"
+(the pattern moved diagonally with the colours swapped), then each yellow chip,
+then one combined "clean" question (pattern moved, doubtful red chips taken
+away, nearby empty cells filled) whose "no" is split into its parts. Boards
+that a known condition already calls a win are never asked. Answers that
+contradict every remaining hypothesis (a mistaken or noisy teacher), and
+surprising "yes" answers (another way to win hiding on the board), are asked
+again with another board; filler chips avoid same-colour blocks and lines so
+that unlearned ways to win rarely hide there.
 
 ``teach(teacher)`` runs a whole session: pre-win questions, a demonstration,
 the questions, the stated-back check, "is there another way to win?", until
@@ -33,7 +40,7 @@ import numpy as np
 
 from .board import EMPTY, NAME, RED, YELLOW, Board
 from .gametree import Branch, GameTree, board_to_branch, is_legal_position
-from .hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, YELLOW_ONLY, Evaluation, VersionSpace
+from .hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, Evaluation, VersionSpace
 from .rules import Condition, RuleSet
 
 ALL: tuple[str, ...] = ("p1_count", "p1_translation", "p2_actions", "either_actions", "colour")
@@ -178,10 +185,14 @@ class ConditionLearner:
                  soft_clear: Iterable[Cell] = (), player: int = YELLOW,
                  accept: Callable[[Board], bool] | None = None, tries: int = 0) -> Board | None:
         """A legal board with ``assign``'s chips (0 = keep empty), supports under them,
-        and filler chips far away so that the chip counts fit alternating play.
+        and filler chips away from them so that the chip counts fit alternating play.
 
-        Supports are red, then alternate colours, then yellow, until the position
-        is one alternating play can reach; ``variant`` changes where fillers go.
+        Supports take the colour of the player not asked about (then alternate,
+        then the other), fillers go low and far from the pattern, and the least
+        cluttered legal result wins; ``keep_clear`` cells stay empty, ``soft_clear``
+        ones only if possible; ``accept`` adds a test (e.g. "clean"), ``tries``
+        random layouts after the fixed ones; ``variant`` mirrors filler choices.
+        Boards that a known condition already calls a win for ``player`` are refused.
         """
         keep_clear, soft_clear = list(keep_clear), list(soft_clear)
 
