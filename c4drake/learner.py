@@ -144,6 +144,7 @@ class ConditionLearner:
         self._reask: Question | None = None
         self._recheck_pool: frozenset | None = None
         self._pending: Question | None = None
+        self._layouts: dict[tuple, Board | None] = {}
 
     # -- the candidate empty cells ------------------------------------------------
     def _candidate_empties(self) -> list[Cell]:
@@ -224,14 +225,18 @@ class ConditionLearner:
         return None
 
     def _clutter(self, board: Board, assign: dict[Cell, int]) -> int:
-        """How many same-colour 2x2 blocks and lines of three the added chips (supports,
-        fillers) take part in: a person's unlearned ways to win hide in such shapes."""
+        """How many same-colour 2x2 blocks and lines of three the filler chips take
+        part in: a person's unlearned ways to win hide in such shapes."""
         g = board.grid
         rows, cols = self.rows, self.columns
+        tops = [-1] * cols
+        for (r, c), v in assign.items():
+            if v and r > tops[c]:
+                tops[c] = r
         count = 0
         for r, c in board.chips():
-            if (r, c) in assign:
-                continue
+            if (r, c) in assign or r < tops[c]:
+                continue  # the pattern's own chips and their supports are what they must be
             v = g[r, c]
             for r0 in (r - 1, r):
                 for c0 in (c - 1, c):
@@ -246,6 +251,18 @@ class ConditionLearner:
 
     def _compose_once(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
                       support: int, pairs: int, rng: random.Random | None = None, lead: bool = False) -> Board | None:
+        """One layout (see ``_compose``); fixed layouts are remembered, as questions are
+        re-planned after every answer from mostly the same pieces."""
+        if rng is not None:
+            return self._layout(assign, keep_clear, variant, support, pairs, rng, lead)
+        key = (tuple(sorted(assign.items())), tuple(sorted(set(keep_clear))), variant, support, pairs, lead)
+        if key not in self._layouts:
+            self._layouts[key] = self._layout(assign, keep_clear, variant, support, pairs, None, lead)
+        board = self._layouts[key]
+        return None if board is None else board.copy()
+
+    def _layout(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
+                support: int, pairs: int, rng: random.Random | None, lead: bool) -> Board | None:
         rows, cols = self.rows, self.columns
         fixed: dict[Cell, int] = {}
         for (r, c), v in assign.items():
@@ -253,9 +270,12 @@ class ConditionLearner:
                 return None
             fixed[(r, c)] = v
         k = 0
+        tops = [-1] * cols
+        for (r, c), v in fixed.items():
+            if v and r > tops[c]:
+                tops[c] = r
         for c in range(cols):
-            top = max((r for (r, cc), v in fixed.items() if cc == c and v), default=-1)
-            for r in range(top):
+            for r in range(tops[c]):
                 v = fixed.get((r, c))
                 if v is None:
                     if support < 0 and rng is not None:
@@ -278,13 +298,15 @@ class ConditionLearner:
                 return None
         clear = set(keep_clear) | {p for p, v in fixed.items() if v == EMPTY}
         busy = {c for _, c in fixed} | {c for _, c in clear}
+        far = [-min(min((abs(c - b) for b in busy), default=3), 3) for c in range(cols)]
+        padded = np.zeros((rows + 2, cols + 2), dtype=np.int8)
+        padded[1:-1, 1:-1] = grid
         for colour in fillers:
             best, best_key = None, None
             for c in range(cols):
                 h = heights[c]
                 if h >= rows or (h, c) in clear:
                     continue
-                dist = min((abs(c - b) for b in busy), default=3)
                 run = 0
                 while run < h and grid[h - 1 - run, c] == colour:
                     run += 1
@@ -292,17 +314,17 @@ class ConditionLearner:
                     continue  # never stack four of a colour
                 same = run >= 2
                 # fillers keep away from chips of their colour, so they form no pattern of their own
-                near = sum(1 for dr in (-1, 0, 1) for dc in (-1, 0, 1)
-                           if (dr or dc) and 0 <= h + dr < rows and 0 <= c + dc < cols and grid[h + dr, c + dc] == colour)
+                near = int((padded[h:h + 3, c:c + 3] == colour).sum())
                 if rng is not None:
-                    key = (same, near, h + 3 * rng.random(), -min(dist, 3), c)
+                    key = (same, near, h + 3 * rng.random(), far[c], c)
                 else:
-                    key = (same, near, h, -min(dist, 3), c if variant % 2 == 0 else -c)
+                    key = (same, near, h, far[c], c if variant % 2 == 0 else -c)
                 if best_key is None or key < best_key:
                     best, best_key = c, key
             if best is None:
                 return None
             grid[heights[best], best] = colour
+            padded[heights[best] + 1, best + 1] = colour
             heights[best] += 1
         board = Board.from_grid(grid)
         return board if is_legal_position(board, effort=150) else None
