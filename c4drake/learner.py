@@ -139,7 +139,7 @@ class ConditionLearner:
         self.history: list[tuple[Question, bool]] = []
         self._h1_log: list[tuple] = []
         self._joint: list[tuple] = []
-        self._asked_forms: set[tuple[frozenset, frozenset]] = set()
+        self._asked_forms: set[tuple[frozenset, frozenset, tuple[int, int] | None]] = set()
         self.contradictions = 0
         self._reask: Question | None = None
         self._recheck_pool: frozenset | None = None
@@ -650,8 +650,9 @@ class ConditionLearner:
                             words.append(f"dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}"
                                          + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
                         text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
-                        if any(xs >= fx and frozenset(reds) >= fr for fx, fr in self._asked_forms):
-                            break  # contains a combination already answered "no"
+                        if any(xs >= fx and frozenset(reds) >= fr and (fo is None or fo == (dr, dc) or (dr, dc) != (0, 0))
+                               for fx, fr, fo in self._asked_forms):
+                            break  # holds a combination already answered "no" (only unmoved it may be tried again)
                         q = self._question(tuple(kinds), board, YELLOW, text, ("clean", xs, tuple(reds), (dr, dc)),
                                            shift=dc if dr == 0 else 0, empty_test=xs)
                         q.at = (dr, dc)
@@ -761,7 +762,9 @@ class ConditionLearner:
                 self._answer_empty_state(x, False)
             elif x:
                 self._joint.append(self._h1_log[-1])  # "no": the pattern failed, or a filled cell mattered
-                self._asked_forms.add((question.form[1], frozenset(question.form[2])))
+                # where the placement is settled a "no" holds for every offset, else only for this one
+                settled = int(self.vs.alive.any(axis=(1, 2)).sum()) == 1
+                self._asked_forms.add((question.form[1], frozenset(question.form[2]), None if settled else question.at))
             self._recompute()
             self._resolve_joint()
         else:
