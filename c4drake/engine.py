@@ -16,8 +16,8 @@ Levels (``Engine.choose(level=...)``):
   The paper names no evaluation function; this one is ours.
 * ``1`` .. ``5`` -- gentle to strong: fixed depths 1, 2, 4 and 8, with random
   noise on the move values (and, at 1 and 2, an occasional random move) so a
-  child is not beaten the same way twice; 5 spends a quarter of the limit on a
-  win/draw/loss solve and the rest on iterative deepening.
+  child is not beaten the same way twice; 5 is perfect's search with 40%
+  rather than 70% of the limit for the win/draw/loss solve.
 * ``"perfect"`` -- a win/draw/loss solve on 70% of the limit (a proven win or
   draw is kept, and the rest of the limit finds the fastest win); where that
   does not finish, or the position is lost, the deepest iterative-deepening
@@ -431,8 +431,9 @@ class Engine:
         A proven win or draw is kept with a move that keeps it (any such move
         does: the game is finite). In a proven loss, and when the solve does not
         finish, the deepening's move is played, which gives a weaker opponent
-        the most chances to go wrong. Perfect spends 70% on the solve, or, with
-        over 34 empty cells, where a solve rarely finishes, deepens first.
+        the most chances to go wrong. Perfect spends 70% on the solve, level 5
+        40%; with over 34 empty cells, where a solve rarely finishes, both
+        deepen first (85%) and try the solve last.
         """
         deadline = self.deadline
         found = None
@@ -440,14 +441,14 @@ class Engine:
             if self._move_value(pos, c, 1, -INF, INF) == SCALE * (self.cells - pos.n):
                 return Choice(c, 1, True, 1, int(self.cnt[0]) + i + 1, time.perf_counter() - t0, [c], None, 1,
                               SCALE * (self.cells - pos.n))
-        if level == "perfect" and self.cells - pos.n > 34:
+        if self.cells - pos.n > 34:
             self.ctrl[0] = t0 + 0.85 * (deadline - t0)
             found = self._deepen(pos, self.cells)
             if found is not None and found[3]:
                 return self._from_deepening(pos, found, t0)
             self.ctrl[0] = deadline
         else:
-            self.ctrl[0] = t0 + (0.7 if level == "perfect" else 0.25) * (deadline - t0)
+            self.ctrl[0] = t0 + (0.7 if level == "perfect" else 0.4) * (deadline - t0)
         self.cnt[1] = 0
         wdl = self._solve_wdl(pos)
         if wdl is not None and wdl[0] == 1:
