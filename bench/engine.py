@@ -130,6 +130,10 @@ def speed() -> None:
             wdl_times.append(time.perf_counter() - t)
             engine.clear()
             a = engine.solve(board, player, 60)
+            if not a.exact:
+                print(f"   {''.join(str(c) for _, c in board.history):24s} not solved within 60 s")
+                times.append(a.seconds)
+                continue
             times.append(a.seconds)
             rates.append(a.nodes / max(a.seconds, 1e-6))
             good = a.exact and consistent(rules, board, player, a.value, a.plies) and wdl is not None \

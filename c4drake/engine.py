@@ -359,9 +359,12 @@ class Engine:
         result = None
         best_c = first if first is not None else pos.legal[0]
         remaining = self.cells - pos.n
+        deadline = float(self.ctrl[0])
         for d in range(1, min(max_depth, remaining) + 1):
             t_it = time.perf_counter()
             self.cnt[2] = 0
+            # depths 1 and 2 (a millisecond) always finish, so a win or a block is never missed
+            self.ctrl[0] = t_it + 3600.0 if d <= 2 else deadline
             alpha, cur_c, cur_v = -INF, None, -INF
             for c in [best_c] + [m for m in pos.legal if m != best_c]:
                 v = self._move_value(pos, c, d, alpha, INF)
@@ -378,8 +381,9 @@ class Engine:
             if exact:
                 break
             now = time.perf_counter()
-            if (now - t_it) * 2.5 > self.ctrl[0] - now:  # the next iteration would not finish
+            if (now - t_it) * 2.5 > deadline - now:  # the next iteration would not finish
                 break
+        self.ctrl[0] = deadline
         return result
 
     # -- public API ---------------------------------------------------------
