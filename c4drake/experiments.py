@@ -219,14 +219,14 @@ def run_variants(patterns: int = 50, games: int = 10, seed: int = 0, budget: int
     totals = {"patterns": patterns, "games": 0, "decided": 0, "recognised": 0, "missed": 0,
               "false_alarms": 0, "draws": 0, "exact": 0}
     questions: list[int] = []
-    cpu = 0.0
+    cpu: list[float] = []
     for i in range(patterns):
         cond = random_pattern(rng, f"pattern-{i + 1}")
         truth = RuleSet([cond])
         teacher = SimulatedTeacher(truth, seed=seed * 1000 + i)
         t0 = time.process_time()
         learned, report = teach(teacher, budget=budget)
-        cpu += time.process_time() - t0
+        cpu.append(time.process_time() - t0)
         questions += [c["questions"] for c in report["conditions"]]
         agree = compare_on_boards(truth, learned, 600, seed + i)
         totals["exact"] += int(agree.board_disagreements == 0)
@@ -245,7 +245,8 @@ def run_variants(patterns: int = 50, games: int = 10, seed: int = 0, budget: int
                 totals["missed"] += 1
     totals["questions_mean"] = round(float(np.mean(questions)), 2) if questions else 0.0
     totals["questions_max"] = max(questions, default=0)
-    totals["cpu_seconds_per_pattern"] = round(cpu / max(patterns, 1), 3)
+    totals["cpu_seconds_per_pattern"] = round(sum(cpu) / max(patterns, 1), 3)
+    totals["cpu_seconds_max"] = round(max(cpu, default=0.0), 3)
     return {"ours": totals, "paper": PAPER_VARIANTS}
 
 
@@ -290,6 +291,7 @@ def format_variants(res: dict[str, Any]) -> str:
     lines.append(f"{'recognition':24}{100.0 * o['recognised'] / dec:>9.1f}%{100.0:>9.1f}%")
     lines.append(f"{'exact (by meaning)':24}{o['exact']:>10}{'-':>10}")
     lines.append(f"{'CPU s / pattern':24}{o['cpu_seconds_per_pattern']:>10}{'-':>10}")
+    lines.append(f"{'CPU s, slowest pattern':24}{o['cpu_seconds_max']:>10}{'-':>10}")
     return "\n".join(lines)
 
 

@@ -10,11 +10,14 @@ from pydrake.math import RigidTransform
 
 from c4drake.board import YELLOW
 from c4drake.game_runner import blocking_chooser, engine_chooser, play_game
+from c4drake.learner import teach
 from c4drake.robot import Robot
 from c4drake.rules import RuleSet, play_outcome, standard
+from c4drake.teacher import SimulatedTeacher
 from planning.planner import ColumnPlanner
 
-# A learned variant: three in a column wins, or four in a row (and nothing else).
+# A house variant, taught to the learner by the simulated teacher:
+# three in a column wins, or four in a row (and nothing else).
 VARIANT = {
     "format": "c4drake.rules/1",
     "board": {"rows": 6, "columns": 7},
@@ -24,7 +27,6 @@ VARIANT = {
         {"name": "row", "winners": [1, 2], "anchors": "any",
          "cells": [[0, 0, "own"], [0, 1, "own"], [0, 2, "own"], [0, 3, "own"]]},
     ],
-    "learned_from": "test_game_sim",
 }
 
 
@@ -55,13 +57,16 @@ def test_full_standard_game_engine_against_scripted_opponent(robot):
 
 
 def test_full_game_under_a_learned_variant(robot, tmp_path):
-    path = tmp_path / "variant.json"
-    path.write_text(json.dumps(VARIANT))
+    truth = RuleSet.from_dict(json.loads(json.dumps(VARIANT)))
+    path = tmp_path / "learned.json"
+    teach(SimulatedTeacher(truth, seed=0)).rules.save(path)
     rules = RuleSet.load(path)
+    assert len(rules.conditions) == 2
     opponent = blocking_chooser(rules, [0, 0, 6, 6, 1, 5, 0, 6, 2, 4])
     result = play_game(robot, rules, engine_chooser(rules), opponent, robot_colour=YELLOW)
     _check_game(rules, result, YELLOW)
-    winning = rules.winning_condition(result.board, result.outcome) if result.outcome else None
+    assert result.outcome in (1, 2)
+    winning = truth.winning_condition(result.board, result.outcome)
     assert winning is not None and winning.name in ("column of three", "row")
 
 
