@@ -27,23 +27,10 @@ from concurrent.futures import ProcessPoolExecutor
 
 from c4drake.board import RED, YELLOW, Board, other
 from c4drake.engine import Engine, _normal_level, _Position
-from c4drake.engine_reference import VARIANTS, reference_solve, variant
+from c4drake.engine_reference import VARIANTS, random_positions, reference_solve, variant
 from c4drake.rules import RuleSet, standard
 
 
-def random_positions(rules: RuleSet, count: int, played: int, rng: random.Random) -> list[tuple[Board, int]]:
-    out = []
-    while len(out) < count:
-        board, player, over = rules.new_board(), YELLOW, False
-        for _ in range(played):
-            board.drop(rng.choice(board.legal_moves()), player)
-            if rules.outcome_after_move(board) is not None:
-                over = True
-                break
-            player = other(player)
-        if not over:
-            out.append((board, player))
-    return out
 
 
 def verify() -> None:

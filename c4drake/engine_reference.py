@@ -8,6 +8,8 @@ change a result, so small boards (5 x 4, 6 x 5) finish in seconds.
 """
 from __future__ import annotations
 
+import random
+
 from .board import YELLOW, Board, other
 from .rules import RuleSet, bit, bitboards
 
@@ -112,3 +114,21 @@ def variant(name: str, rows: int = 6, columns: int = 7) -> RuleSet:
 
 
 VARIANTS = ("standard", "capped", "corners", "gap", "yellow-only")
+
+
+def random_positions(rules: RuleSet, count: int, played: int,
+                     rng: random.Random | int) -> list[tuple[Board, int]]:
+    """Unfinished positions (board, player to move) after ``played`` random moves."""
+    rng = random.Random(rng) if isinstance(rng, int) else rng
+    out = []
+    while len(out) < count:
+        board, player, over = rules.new_board(), YELLOW, False
+        for _ in range(played):
+            board.drop(rng.choice(board.legal_moves()), player)
+            if rules.outcome_after_move(board) is not None:
+                over = True
+                break
+            player = other(player)
+        if not over:
+            out.append((board, player))
+    return out

@@ -10,11 +10,10 @@ import pytest
 from c4drake import cli
 from c4drake.board import RED, YELLOW, Board, BoardError
 from c4drake.engine import LEVELS, Engine, EngineError
-from c4drake.engine_reference import VARIANTS, reference_solve, variant
+from c4drake.engine_reference import VARIANTS, random_positions, reference_solve, variant
 from c4drake.experiment_standard import add_parser, run_standard
 from c4drake.rules import play_outcome, standard
 
-from test_engine_reference import random_positions
 
 
 @pytest.fixture(scope="module")
@@ -26,7 +25,7 @@ def engine() -> Engine:
 def test_every_level_plays_a_legal_move(name):
     rules = variant(name)
     eng = Engine(rules)
-    for board, player in random_positions(rules, 3, 9, seed=2):
+    for board, player in random_positions(rules, 3, 9, 2):
         for level in LEVELS:
             choice = eng.choose(board, player, level=level, time_limit=0.2, rng=random.Random(1))
             assert board.can_drop(choice.column)
@@ -101,7 +100,7 @@ def _analyze(capsys, *argv):
 
 def test_analyze_json_matches_reference(capsys):
     rules = standard()
-    board, player = random_positions(rules, 1, 28, seed=8)[0]
+    board, player = random_positions(rules, 1, 28, 8)[0]
     moves = "".join(str(c) for _, c in board.history)
     rc, out, _ = _analyze(capsys, "--moves", moves, "--json")
     assert rc == 0
@@ -115,7 +114,7 @@ def test_analyze_with_a_rules_file(tmp_path, capsys):
     rules = variant("corners", 5, 4)
     path = tmp_path / "corners.json"
     rules.save(path)
-    board, player = random_positions(rules, 1, 8, seed=4)[0]
+    board, player = random_positions(rules, 1, 8, 4)[0]
     moves = "".join(str(c) for _, c in board.history)
     rc, out, _ = _analyze(capsys, "--moves", moves, "--rules", str(path), "--json")
     data = json.loads(out)

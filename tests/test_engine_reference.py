@@ -7,31 +7,13 @@ a one-sided winner list.
 """
 from __future__ import annotations
 
-import random
-
 import pytest
 
 from c4drake.board import YELLOW, Board, other
 from c4drake.engine import Engine
-from c4drake.engine_reference import VARIANTS, reference_solve, variant
-from c4drake.rules import RuleSet
+from c4drake.engine_reference import VARIANTS, random_positions, reference_solve, variant
 
 
-def random_positions(rules: RuleSet, count: int, played: int, seed: int) -> list[tuple[Board, int]]:
-    """Unfinished positions after ``played`` random moves."""
-    rng = random.Random(seed)
-    out = []
-    while len(out) < count:
-        board, player, over = rules.new_board(), YELLOW, False
-        for _ in range(played):
-            board.drop(rng.choice(board.legal_moves()), player)
-            if rules.outcome_after_move(board) is not None:
-                over = True
-                break
-            player = other(player)
-        if not over:
-            out.append((board, player))
-    return out
 
 
 CASES = [(name, 5, 4, 8, 7) for name in VARIANTS] + [
@@ -43,7 +25,7 @@ CASES = [(name, 5, 4, 8, 7) for name in VARIANTS] + [
 def test_exact_values_match_reference(name, rows, columns, count, played):
     rules = variant(name, rows, columns)
     engine = Engine(rules)
-    for board, player in random_positions(rules, count, played, seed=len(name) * 100 + rows * 10 + columns):
+    for board, player in random_positions(rules, count, played, len(name) * 100 + rows * 10 + columns):
         analysis = engine.solve(board, player, time_limit=60)
         assert analysis.exact
         got = (analysis.value, analysis.plies, analysis.best_moves)
@@ -54,7 +36,7 @@ def test_pure_kernel_agrees_with_compiled_kernel():
     rules = variant("capped", 5, 4)
     fast, slow = Engine(rules), Engine(rules, pure=True)
     assert slow.pure
-    for board, player in random_positions(rules, 5, 8, seed=3):
+    for board, player in random_positions(rules, 5, 8, 3):
         a, b = fast.solve(board, player, 60), slow.solve(board, player, 60)
         assert (a.value, a.plies, a.best_moves) == (b.value, b.plies, b.best_moves)
 
@@ -63,7 +45,7 @@ def test_boards_too_big_for_one_word_use_the_pure_kernel():
     rules = variant("standard", 8, 8)  # 8 * 9 = 72 bits
     engine = Engine(rules)
     assert engine.pure
-    board, player = random_positions(rules, 1, 54, seed=5)[0]
+    board, player = random_positions(rules, 1, 54, 5)[0]
     analysis = engine.solve(board, player, 60)
     assert (analysis.value, analysis.plies, analysis.best_moves) == reference_solve(rules, board, player)
     assert engine.choose(rules.new_board(), YELLOW, level=3).column in range(8)
@@ -114,7 +96,7 @@ def _plain_depth2(engine: Engine, board: Board, player: int) -> dict[int, int]:
 def test_paper_level_is_plain_depth_two_minimax(name):
     rules = variant(name)
     engine = Engine(rules)
-    for board, player in random_positions(rules, 8, 10, seed=11):
+    for board, player in random_positions(rules, 8, 10, 11):
         vals = _plain_depth2(engine, board.copy(), player)
         top = max(vals.values())
         choice = engine.choose(board, player, level="paper")
@@ -127,7 +109,7 @@ def test_paper_level_is_plain_depth_two_minimax(name):
 def test_perfect_keeps_the_value_of_the_position(name):
     rules = variant(name, 5, 4)
     engine = Engine(rules)
-    for board, player in random_positions(rules, 8, 6, seed=21):
+    for board, player in random_positions(rules, 8, 6, 21):
         value, _, _ = reference_solve(rules, board, player)
         choice = engine.choose(board, player, level="perfect", time_limit=5)
         assert choice.exact and choice.value == value
