@@ -74,12 +74,11 @@ def popcount(x):
 
 
 @jit
-def wins_own(T, p, mine, theirs, b):
-    """Does p (chips ``mine``) satisfy a placement with an own cell at bit b?"""
-    key = p * T.geo[2] + b
+def _any_placement_holds(T, ptr, idx, key, mine, theirs):
+    """Does any placement listed in ``idx[ptr[key]:ptr[key + 1]]`` hold for ``mine``?"""
     occ = mine | theirs
-    for k in range(T.own_ptr[key], T.own_ptr[key + 1]):
-        i = T.own_idx[k]
+    for k in range(ptr[key], ptr[key + 1]):
+        i = idx[k]
         o = T.own[i]
         t = T.oth[i]
         if (mine & o) == o and (theirs & t) == t and (occ & T.emp[i]) == 0:
@@ -88,17 +87,15 @@ def wins_own(T, p, mine, theirs, b):
 
 
 @jit
+def wins_own(T, p, mine, theirs, b):
+    """Does p (chips ``mine``) satisfy a placement with an own cell at bit b?"""
+    return _any_placement_holds(T, T.own_ptr, T.own_idx, p * T.geo[2] + b, mine, theirs)
+
+
+@jit
 def wins_other(T, p, mine, theirs, b):
     """Does p satisfy a placement with an "other" cell at bit b (the opponent just played there)?"""
-    key = p * T.geo[2] + b
-    occ = mine | theirs
-    for k in range(T.oth_ptr[key], T.oth_ptr[key + 1]):
-        i = T.oth_idx[k]
-        o = T.own[i]
-        t = T.oth[i]
-        if (mine & o) == o and (theirs & t) == t and (occ & T.emp[i]) == 0:
-            return True
-    return False
+    return _any_placement_holds(T, T.oth_ptr, T.oth_idx, p * T.geo[2] + b, mine, theirs)
 
 
 @jit
