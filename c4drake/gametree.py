@@ -25,6 +25,7 @@ when no other column has room.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Iterable, Iterator, Sequence
 
 from .board import NAME, RED, YELLOW, Board, BoardError, other
@@ -319,12 +320,25 @@ def _search_order(stacks: list[list[int]], total: int, pad: bool, limit: int = 2
 def is_legal_position(board: Board, effort: int = 20000) -> bool:
     """True when some alternating game from an empty board reaches ``board``
     (a small ``effort`` answers fast and may miss a few hard-to-order boards)."""
-    try:
-        board_to_branch(board, effort=effort)
-    except GameTreeError:
+    stacks = tuple(tuple(int(v) for v in board.grid[:board.heights[c], c]) for c in range(board.columns))
+    return is_legal_stacks(stacks, effort)
+
+
+@lru_cache(maxsize=1 << 16)
+def is_legal_stacks(stacks: tuple[tuple[int, ...], ...], effort: int = 20000) -> bool:
+    """``is_legal_position`` for column stacks (bottom chip first), remembered: the
+    learner asks about the same few thousand layouts again and again."""
+    ny = sum(st.count(YELLOW) for st in stacks)
+    nr = sum(st.count(RED) for st in stacks)
+    if not (ny == nr or ny == nr + 1):
         return False
-    return True
+    total = ny + nr
+    if total and not any(st and st[0] == YELLOW for st in stacks):
+        return False
+    lists = [list(st) for st in stacks]
+    return (_earliest_deadline_order(lists, total) is not None
+            or _search_order(lists, total, False, effort) is not None)
 
 
 __all__ = ["GameTree", "Branch", "Step", "GameTreeError", "translate", "add_action", "remove_action",
-           "branch_to_board", "board_to_branch", "is_legal_position", "BoardError", "other"]
+           "branch_to_board", "board_to_branch", "is_legal_position", "is_legal_stacks", "BoardError", "other"]

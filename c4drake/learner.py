@@ -34,12 +34,12 @@ from __future__ import annotations
 
 import random
 from dataclasses import dataclass, field
-from typing import Any, Callable, Iterable, NamedTuple, Sequence
+from typing import Any, Callable, Iterable, Iterator, NamedTuple, Sequence
 
 import numpy as np
 
 from .board import EMPTY, NAME, RED, YELLOW, Board
-from .gametree import Branch, GameTree, board_to_branch, is_legal_position
+from .gametree import Branch, GameTree, board_to_branch, is_legal_stacks
 from .hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, Evaluation, VersionSpace
 from .rules import Condition, RuleSet
 
@@ -89,6 +89,14 @@ class Question:
     at: tuple[int, int] = field(default=(0, 0), repr=False)
     base: Any = field(default=None, repr=False, compare=False)
     expected: bool | None = field(default=None, repr=False, compare=False)
+
+
+@dataclass
+class _Layout:
+    """A remembered filler layout: its board and (once needed) its clutter."""
+
+    board: Board
+    clutter: int | None = None
 
 
 @dataclass
@@ -144,7 +152,10 @@ class ConditionLearner:
         self._reask: Question | None = None
         self._recheck_pool: frozenset | None = None
         self._pending: Question | None = None
-        self._layouts: dict[tuple, Board | None] = {}
+        self._layouts: dict[tuple, _Layout | None] = {}
+        self._composed: dict[tuple, Board | None] = {}
+        self._random: dict[tuple, tuple[random.Random, list[Board | None]]] = {}
+        self._known_wins: dict[tuple[bytes, int], bool] = {}
 
     # -- the candidate empty cells ------------------------------------------------
     def _candidate_empties(self) -> list[Cell]:
@@ -194,35 +205,65 @@ class ConditionLearner:
         ones only if possible; ``accept`` adds a test (e.g. "clean"), ``tries``
         random layouts after the fixed ones; ``variant`` mirrors filler choices.
         Boards that a known condition already calls a win for ``player`` are refused.
+        Without ``accept`` the answer depends on the arguments only, so it is
+        remembered: questions are re-planned after every answer from mostly the same pieces.
         """
         keep_clear, soft_clear = list(keep_clear), list(soft_clear)
+        assign_key = tuple(sorted(assign.items()))
+        memo = None
+        if accept is None:
+            memo = (assign_key, frozenset(keep_clear), frozenset(soft_clear), variant, player, tries)
+            if memo in self._composed:
+                board = self._composed[memo]
+                return None if board is None else board.copy()
+        board = self._compose_uncached(assign, assign_key, keep_clear, soft_clear, variant, player, accept, tries)
+        if memo is not None:
+            self._composed[memo] = board
+        return None if board is None else board.copy()
 
+    def _compose_uncached(self, assign: dict[Cell, int], assign_key: tuple, keep_clear: list[Cell],
+                          soft_clear: list[Cell], variant: int, player: int,
+                          accept: Callable[[Board], bool] | None, tries: int) -> Board | None:
+        """``_compose``'s search; the boards it returns are shared, callers copy them."""
         def good(board: Board | None) -> bool:
             return board is not None and not self._known_win(board, player) and (accept is None or accept(board))
 
         for clear in ([keep_clear + soft_clear, keep_clear] if soft_clear else [keep_clear]):
+            clear_key = tuple(sorted(set(clear)))
             # supports take the colour of the player not asked about, so they add to no pattern of theirs
             them = RED if player == YELLOW else YELLOW
             best, best_clutter = None, None
             for support, most in ((them, 3), (0, 1), (3 - them, 1)):
                 for pairs in range(most + 1):
                     for lead in (False, True):  # yellow moves first, so one extra yellow can help
-                        board = self._compose_once(assign, clear, variant, support, pairs, lead=lead)
-                        if good(board):
-                            clutter = self._clutter(board, assign)
-                            if clutter == 0:
-                                return board
-                            if best_clutter is None or clutter < best_clutter:
-                                best, best_clutter = board, clutter
+                        layout = self._compose_once(assign, assign_key, clear, clear_key, variant, support, pairs, lead)
+                        if layout is not None and good(layout.board):
+                            if layout.clutter is None:
+                                layout.clutter = self._clutter(layout.board, assign)
+                            if layout.clutter == 0:
+                                return layout.board
+                            if best_clutter is None or layout.clutter < best_clutter:
+                                best, best_clutter = layout.board, layout.clutter
             if best is not None:
                 return best
-        # random supports and fillers (seeded by the request, so sessions replay exactly)
-        rng = random.Random(hash((tuple(sorted(assign.items())), variant)) & 0xFFFFFFFF)
-        for _ in range(tries):
-            board = self._compose_once(assign, keep_clear, variant, -1, rng.randint(0, 2), rng, lead=rng.random() < 0.5)
+        for board in self._random_layouts(assign, assign_key, keep_clear, variant, tries):
             if good(board):
                 return board
         return None
+
+    def _random_layouts(self, assign: dict[Cell, int], assign_key: tuple, keep_clear: list[Cell],
+                        variant: int, tries: int) -> Iterator[Board | None]:
+        """Layouts with random supports and fillers, seeded by the request (so sessions
+        replay exactly); the sequence is remembered and extended as more are wanted."""
+        key = (assign_key, frozenset(keep_clear), variant)
+        if key not in self._random:
+            self._random[key] = (random.Random(hash((assign_key, variant)) & 0xFFFFFFFF), [])
+        rng, made = self._random[key]
+        for i in range(tries):
+            if i == len(made):
+                pairs = rng.randint(0, 2)
+                made.append(self._layout(assign, keep_clear, variant, -1, pairs, rng, lead=rng.random() < 0.5))
+            yield made[i]
 
     def _clutter(self, board: Board, assign: dict[Cell, int]) -> int:
         """How many same-colour 2x2 blocks and lines of three the filler chips take
@@ -249,72 +290,80 @@ class ConditionLearner:
                         count += 1
         return count
 
-    def _compose_once(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
-                      support: int, pairs: int, rng: random.Random | None = None, lead: bool = False) -> Board | None:
-        """One layout (see ``_compose``); fixed layouts are remembered, as questions are
-        re-planned after every answer from mostly the same pieces."""
-        if rng is not None:
-            return self._layout(assign, keep_clear, variant, support, pairs, rng, lead)
-        key = (tuple(sorted(assign.items())), tuple(sorted(set(keep_clear))), variant, support, pairs, lead)
-        if key not in self._layouts:
-            self._layouts[key] = self._layout(assign, keep_clear, variant, support, pairs, None, lead)
-        board = self._layouts[key]
-        return None if board is None else board.copy()
+    def _compose_once(self, assign: dict[Cell, int], assign_key: tuple, keep_clear: list[Cell],
+                      clear_key: tuple, variant: int, support: int, pairs: int, lead: bool) -> _Layout | None:
+        """One fixed layout (see ``_compose``), remembered with what was learned about it."""
+        key = (assign_key, clear_key, variant, support, pairs, lead)
+        if key in self._layouts:
+            return self._layouts[key]
+        board = self._layout(assign, keep_clear, variant, support, pairs, None, lead)
+        layout = None if board is None else _Layout(board)
+        self._layouts[key] = layout
+        return layout
 
     def _layout(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
                 support: int, pairs: int, rng: random.Random | None, lead: bool) -> Board | None:
+        """Supports under the chips, then fillers one by one where they form the fewest
+        blocks and lines of their colour; None when no legal position comes out.
+        Plain lists, not numpy: these boards are tiny and there are thousands of them."""
         rows, cols = self.rows, self.columns
-        fixed: dict[Cell, int] = {}
-        for (r, c), v in assign.items():
+        for r, c in assign:
             if not (0 <= r < rows and 0 <= c < cols):
                 return None
-            fixed[(r, c)] = v
-        k = 0
         tops = [-1] * cols
-        for (r, c), v in fixed.items():
+        for (r, c), v in assign.items():
             if v and r > tops[c]:
                 tops[c] = r
+        k = 0
+        stacks: list[list[int]] = []
         for c in range(cols):
+            stack = []
             for r in range(tops[c]):
-                v = fixed.get((r, c))
+                v = assign.get((r, c))
                 if v is None:
                     if support < 0 and rng is not None:
-                        fixed[(r, c)] = rng.choice((YELLOW, RED))
+                        v = rng.choice((YELLOW, RED))
                     else:
-                        fixed[(r, c)] = support or (YELLOW if k % 2 == 0 else RED)
+                        v = support or (YELLOW if k % 2 == 0 else RED)
                     k += 1
                 elif v == EMPTY:
                     return None
-        grid = np.zeros((rows, cols), dtype=np.int8)
-        for (r, c), v in fixed.items():
-            grid[r, c] = v
-        heights = [int(np.count_nonzero(grid[:, c])) for c in range(cols)]
-        ny, nr = int((grid == YELLOW).sum()), int((grid == RED).sum())
+                stack.append(v)
+            if tops[c] >= 0:
+                stack.append(assign[(tops[c], c)])
+            stacks.append(stack)
+        ny = sum(st.count(YELLOW) for st in stacks)
+        nr = sum(st.count(RED) for st in stacks)
         fillers = [YELLOW, RED] * pairs + [YELLOW] * max(0, nr - ny) + [RED] * max(0, ny - nr - 1)
         if lead:
             if ny + fillers.count(YELLOW) == nr + fillers.count(RED):
                 fillers.append(YELLOW)
             else:
                 return None
-        clear = set(keep_clear) | {p for p, v in fixed.items() if v == EMPTY}
-        busy = {c for _, c in fixed} | {c for _, c in clear}
+        clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
+        busy = {c for _, c in assign} | {c for _, c in clear}
         far = [-min(min((abs(c - b) for b in busy), default=3), 3) for c in range(cols)]
-        padded = np.zeros((rows + 2, cols + 2), dtype=np.int8)
-        padded[1:-1, 1:-1] = grid
         for colour in fillers:
             best, best_key = None, None
             for c in range(cols):
-                h = heights[c]
+                stack = stacks[c]
+                h = len(stack)
                 if h >= rows or (h, c) in clear:
                     continue
                 run = 0
-                while run < h and grid[h - 1 - run, c] == colour:
+                while run < h and stack[h - 1 - run] == colour:
                     run += 1
                 if run >= 3:
                     continue  # never stack four of a colour
                 same = run >= 2
                 # fillers keep away from chips of their colour, so they form no pattern of their own
-                near = int((padded[h:h + 3, c:c + 3] == colour).sum())
+                near = 0
+                for cc in (c - 1, c, c + 1):
+                    if 0 <= cc < cols:
+                        beside = stacks[cc]
+                        for rr in (h - 1, h, h + 1):
+                            if 0 <= rr < len(beside) and beside[rr] == colour:
+                                near += 1
                 if rng is not None:
                     key = (same, near, h + 3 * rng.random(), far[c], c)
                 else:
@@ -323,11 +372,14 @@ class ConditionLearner:
                     best, best_key = c, key
             if best is None:
                 return None
-            grid[heights[best], best] = colour
-            padded[heights[best] + 1, best + 1] = colour
-            heights[best] += 1
-        board = Board.from_grid(grid)
-        return board if is_legal_position(board, effort=150) else None
+            stacks[best].append(colour)
+        if not is_legal_stacks(tuple(tuple(st) for st in stacks), 150):
+            return None
+        board = Board(rows, cols)
+        for c, stack in enumerate(stacks):
+            board.grid[:len(stack), c] = stack
+            board.heights[c] = len(stack)
+        return board
 
     def _compose_plain(self, chips: dict[Cell, int]) -> Board:
         """The chips with supports only (gravity, no turn-order repair): for quick checks."""
@@ -378,7 +430,13 @@ class ConditionLearner:
         return self.vs.evaluate(board, player, low, sorted(self.e_open))
 
     def _known_win(self, board: Board, player: int) -> bool:
-        return self.known is not None and self.known.is_win(board, player)
+        """Whether a learned condition already calls ``board`` a win (remembered per board)."""
+        if self.known is None:
+            return False
+        key = (board.grid.tobytes(), player)
+        if key not in self._known_wins:
+            self._known_wins[key] = self.known.is_win(board, player)
+        return self._known_wins[key]
 
     # -- candidate questions ---------------------------------------------------------
     def _live_chips(self) -> dict[Cell, int]:
@@ -660,8 +718,19 @@ class ConditionLearner:
                         break
 
     def _candidates(self) -> list[_Candidate]:
-        """Every question that splits the version space, scored by how evenly it splits
-        the (prior-weighted) hypotheses; a re-ask prefers the same question in another form."""
+        """The questions that split the version space, scored by how evenly they split the
+        (prior-weighted) hypotheses; a re-ask prefers the same question in another form.
+
+        Clean combined questions rank before every other kind except in a re-ask, so the
+        other kinds are only built when no clean one splits (and a re-ask builds clean
+        ones only when nothing else splits): the same question wins, for less work.
+        """
+        if self._reask is None:
+            return self._clean_scored() or self._plain_scored()
+        return self._plain_scored() or self._clean_scored()
+
+    def _plain_scored(self) -> list[_Candidate]:
+        """Translation/colour, red-chip and yellow-count questions, in the paper's order."""
         out: list[_Candidate] = []
         alive = self.vs.alive
         total = self.vs.mass(alive)
@@ -700,25 +769,32 @@ class ConditionLearner:
                         if klass == 1 and not ((full_yellow & gone_if_yes).any() and (full_yellow & gone_if_no).any()):
                             klass = 3  # it only settles placements of part of the pattern: count first
                     out.append(_Candidate((klass, -round(split, 9), chips, order), q))
-        if self._reask is None or not out:
-            for q, at, x, _ in self._clean_candidates():
-                order += 1
-                ans, _ = self.vs.evaluate_at(q.board, YELLOW, sorted(self.e_req), at)
-                base_no = alive & ~ans
-                if base_no.any():
-                    if not (alive & ans).any():
-                        continue
-                    gain = self.vs.mass(base_no) / total
-                elif x and self._empty_splits(x):
-                    gain = 0.0
-                else:
+        return out
+
+    def _clean_scored(self) -> list[_Candidate]:
+        """Clean combined questions, the most parts and the likeliest "no" (most to learn) first."""
+        out: list[_Candidate] = []
+        alive = self.vs.alive
+        total = self.vs.mass(alive)
+        order = 0
+        for q, at, x, _ in self._clean_candidates():
+            order += 1
+            ans, _ = self.vs.evaluate_at(q.board, YELLOW, sorted(self.e_req), at)
+            base_no = alive & ~ans
+            if base_no.any():
+                if not (alive & ans).any():
                     continue
-                p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.e_open)
-                if self.pools or self._recheck_pool is not None:
-                    p_no = 0.5
-                parts = int(bool(x)) + int(at != (0, 0)) + int("p2_actions" in q.kinds)
-                q.base = ans
-                out.append(_Candidate((0, -parts, -round(gain + p_no, 9), order), q))
+                gain = self.vs.mass(base_no) / total
+            elif x and self._empty_splits(x):
+                gain = 0.0
+            else:
+                continue
+            p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.e_open)
+            if self.pools or self._recheck_pool is not None:
+                p_no = 0.5
+            parts = int(bool(x)) + int(at != (0, 0)) + int("p2_actions" in q.kinds)
+            q.base = ans
+            out.append(_Candidate((0, -parts, -round(gain + p_no, 9), order), q))
         return out
 
     def _empty_splits(self, x: frozenset) -> bool:
