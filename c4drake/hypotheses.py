@@ -196,6 +196,35 @@ class VersionSpace:
             ans[:, YELLOW_ONLY] = yes_t
         return ans, spurious
 
+    def other_matches(self, board: Board, player: int, empty: list[Cell], at: tuple[int, int]) -> list[np.ndarray]:
+        """Per placement class T, the distinct match masks (holding a yellow chip) at the
+        offsets T allows other than ``at``: ``evaluate_at``'s spurious[T, S] is "S is a
+        subset of one of them". Kept small, so a board's can be remembered and tested
+        against each round's alive hypotheses cheaply (see ``spoiled``)."""
+        M = self._match_masks(board, player, empty)
+        i, j = at[0] + self.rows - 1, at[1] + self.columns - 1
+        if not (0 <= i < M.shape[0] and 0 <= j < M.shape[1]):
+            raise ValueError(f"offset {at} is off the board")
+        M[i, j] = 0
+        o_r, o_c = self.rows - 1, self.columns - 1
+        out = []
+        for region in (M[o_r, o_c:o_c + 1], M[o_r, :], M[:, o_c], M.ravel()):
+            out.append(np.unique(region[(region & self.ymask) != 0]))
+        return out
+
+    def alive_sets(self) -> list[np.ndarray]:
+        """Per placement class T, the chip sets S of the alive hypotheses (either winners)."""
+        alive = self.alive.any(axis=1)
+        return [self.S[alive[t]] for t in range(alive.shape[0])]
+
+    @staticmethod
+    def spoiled(matches: list[np.ndarray], alive_sets: list[np.ndarray]) -> bool:
+        """True when some alive hypothesis also matches elsewhere: ``(spurious & alive).any()``."""
+        for masks, sets in zip(matches, alive_sets):
+            if len(masks) and len(sets) and ((sets[:, None] & ~masks[None, :]) == 0).any():
+                return True
+        return False
+
     def evaluate(self, board: Board, player: int, empty_low: list[Cell], empty_high: list[Cell]) -> Evaluation:
         """Every hypothesis's answer to "is ``board`` a win for ``player``?" (any placement)."""
         o_r, o_c = self.rows - 1, self.columns - 1

@@ -154,6 +154,8 @@ class ConditionLearner:
         self._pending: Question | None = None
         self._layouts: dict[tuple, _Layout | None] = {}
         self._composed: dict[tuple, Board | None] = {}
+        self._frames: dict[tuple, tuple[int, int, int, int] | None] = {}
+        self._other_matches: dict[tuple, list[np.ndarray]] = {}
         self._random: dict[tuple, tuple[random.Random, list[Board | None]]] = {}
         self._known_wins: dict[tuple[bytes, int], bool] = {}
 
@@ -296,10 +298,69 @@ class ConditionLearner:
         key = (assign_key, clear_key, variant, support, pairs, lead)
         if key in self._layouts:
             return self._layouts[key]
-        board = self._layout(assign, keep_clear, variant, support, pairs, None, lead)
+        board = None
+        if not self._cannot_lay_out(assign, assign_key, keep_clear, clear_key, support, pairs, lead):
+            board = self._layout(assign, keep_clear, variant, support, pairs, None, lead)
         layout = None if board is None else _Layout(board)
         self._layouts[key] = layout
         return layout
+
+    def _cannot_lay_out(self, assign: dict[Cell, int], assign_key: tuple, keep_clear: list[Cell],
+                        clear_key: tuple, support: int, pairs: int, lead: bool) -> bool:
+        """True when ``_layout`` (without random choices) is sure to give None: a chip off the
+        board or over a cell that must stay empty, an extra leading yellow that breaks the
+        chip counts, or more fillers than cells they could reach (a column is closed to
+        fillers from its first cell that must stay clear). Most layouts tried fail, and
+        this tells without placing a chip."""
+        key = (assign_key, clear_key)
+        if key not in self._frames:
+            self._frames[key] = self._frame(assign, keep_clear)
+        frame = self._frames[key]
+        if frame is None:
+            return True
+        ny, nr, supports, room = frame
+        if support == YELLOW:
+            ny += supports
+        elif support == RED:
+            nr += supports
+        else:
+            ny, nr = ny + (supports + 1) // 2, nr + supports // 2
+        yellow_fill = pairs + max(0, nr - ny)
+        red_fill = pairs + max(0, ny - nr - 1)
+        if lead:
+            if ny + yellow_fill != nr + red_fill:
+                return True
+            yellow_fill += 1
+        return yellow_fill + red_fill > room
+
+    def _frame(self, assign: dict[Cell, int], keep_clear: list[Cell]) -> tuple[int, int, int, int] | None:
+        """(yellow chips, red chips, supports needed, cells fillers can reach) of a request,
+        or None when no layout can hold it."""
+        rows, cols = self.rows, self.columns
+        if any(not (0 <= r < rows and 0 <= c < cols) for r, c in assign):
+            return None
+        tops = [-1] * cols
+        for (r, c), v in assign.items():
+            if v and r > tops[c]:
+                tops[c] = r
+        supports = 0
+        for c in range(cols):
+            for r in range(tops[c]):
+                v = assign.get((r, c))
+                if v is None:
+                    supports += 1
+                elif v == EMPTY:
+                    return None
+        clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
+        room = 0
+        for c in range(cols):
+            r = tops[c] + 1
+            while r < rows and (r, c) not in clear:
+                r += 1
+            room += r - tops[c] - 1
+        ny = sum(1 for v in assign.values() if v == YELLOW)
+        nr = sum(1 for v in assign.values() if v == RED)
+        return ny, nr, supports, room
 
     def _layout(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
                 support: int, pairs: int, rng: random.Random | None, lead: bool) -> Board | None:
@@ -639,11 +700,10 @@ class ConditionLearner:
                 removed.append((r, c))
         return removed, turned
 
-    def _clean_candidates(self) -> Iterable[tuple[Question, tuple[int, int], frozenset, int]]:
-        """Combined questions that are clean tests: the pattern (maybe moved, maybe without
-        the red chips still in doubt) with open empty cells filled, on a board where no
-        remaining hypothesis can match anywhere else. The answer is then "the pattern holds
-        where I put it" AND "none of the filled cells had to stay empty"."""
+    def _clean_plans(self) -> list[tuple[int, frozenset, list[Cell], tuple[int, int], set[Cell]]]:
+        """The combined "clean" questions worth building, in the order they are tried:
+        (parts, cells filled, red chips taken away, offset, cells filled with gravity).
+        ``parts`` (how many question types the board tests at once) ranks them first."""
         tests = self._empty_tests() or [frozenset()]
         ny = len(self.yellow)
         open_red = [p for i, p in enumerate(self.red) if self.vs.bit_status(ny + i) == "open"] \
@@ -655,12 +715,11 @@ class ConditionLearner:
             for t in self._offsets(chips, per_kind=1):
                 by_kind.setdefault(0 if t[0] == 0 else 1 if t[1] == 0 else 2, t)
             offsets = [by_kind[k] for k in (2, 1, 0) if k in by_kind] + offsets
-        alive = self.vs.alive
-        e_req = sorted(self.e_req)
         # a hypothesis that matches inside the pattern itself spoils every such board: skip
-        _, inside = self.vs.evaluate_at(self._compose_plain(chips), YELLOW, e_req, (0, 0))
-        if (inside[:, None, :] & alive).any():
-            return
+        _, inside = self.vs.evaluate_at(self._compose_plain(chips), YELLOW, sorted(self.e_req), (0, 0))
+        if (inside[:, None, :] & self.vs.alive).any():
+            return []
+        plans = []
         for x in tests[:3]:
             for reds in ([open_red, []] if open_red else [[]]):
                 for dr, dc in offsets:
@@ -677,45 +736,61 @@ class ConditionLearner:
                     if any(not (0 <= r + dr < self.rows and 0 <= c + dc < self.columns)
                            for r, c in set(self.e_req) | self.e_open):
                         continue
-                    for v in ((4, 5, 0, 1, 2, 3) if fill else (0,)):
-                        base = dict(chips)
-                        removed, turned = self._red_change(base, reds)
-                        base |= self._fill_colours(fill, v) if fill else {}
-                        assign = {(r + dr, c + dc): val for (r, c), val in base.items()}
-                        clear = [(r + dr, c + dc) for r, c in (self.e_open - fill) | self.e_req]
-                        if (dr, dc) != (0, 0):
-                            clear += [p for p in self.yellow if p not in assign]
-                        def clean(b: Board, at: tuple[int, int] = (dr, dc)) -> bool:
-                            _, sp = self.vs.evaluate_at(b, YELLOW, e_req, at)
-                            return not (sp[:, None, :] & alive).any()
+                    if any(xs >= fx and frozenset(reds) >= fr and (fo is None or fo == (dr, dc) or (dr, dc) != (0, 0))
+                           for fx, fr, fo in self._asked_forms):
+                        continue  # holds a combination already answered "no" (only unmoved it may be tried again)
+                    parts = int(bool(x)) + int((dr, dc) != (0, 0)) + int(bool(reds))
+                    plans.append((parts, xs, reds, (dr, dc), fill))
+        return plans
 
-                        board = self._compose(assign, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
-                        if board is None:
-                            continue
-                        kinds: list[str] = []
-                        words = []
-                        if (dr, dc) != (0, 0):
-                            kinds.append("p1_translation")
-                            words.append("moved the whole pattern " + shift_words(dr, dc))
-                        if removed or turned:
-                            kinds.append("p2_actions")
-                        if removed:
-                            words.append(f"took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
-                        if turned:
-                            words.append(f"changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
-                        if fill:
-                            kinds.insert(0, "either_actions")
-                            words.append(f"dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}"
-                                         + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
-                        text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
-                        if any(xs >= fx and frozenset(reds) >= fr and (fo is None or fo == (dr, dc) or (dr, dc) != (0, 0))
-                               for fx, fr, fo in self._asked_forms):
-                            break  # holds a combination already answered "no" (only unmoved it may be tried again)
-                        q = self._question(tuple(kinds), board, YELLOW, text, ("clean", xs, tuple(reds), (dr, dc)),
-                                           shift=dc if dr == 0 else 0, empty_test=xs)
-                        q.at = (dr, dc)
-                        yield q, (dr, dc), xs, v
-                        break
+    def _clean_question(self, xs: frozenset, reds: list[Cell], at: tuple[int, int], fill: set[Cell]) -> Question | None:
+        """A clean board for one plan: the pattern (maybe moved, maybe without the red chips
+        still in doubt) with the cells ``fill`` filled, on a board where no remaining
+        hypothesis can match anywhere else. The answer is then "the pattern holds where
+        I put it" AND "none of the filled cells had to stay empty"."""
+        dr, dc = at
+        chips = self._live_chips()
+        e_req = tuple(sorted(self.e_req))
+        alive_sets = self.vs.alive_sets()
+
+        def clean(b: Board) -> bool:
+            key = (b.grid.tobytes(), e_req, at)
+            if key not in self._other_matches:
+                self._other_matches[key] = self.vs.other_matches(b, YELLOW, list(e_req), at)
+            return not self.vs.spoiled(self._other_matches[key], alive_sets)
+
+        for v in ((4, 5, 0, 1, 2, 3) if fill else (0,)):
+            base = dict(chips)
+            removed, turned = self._red_change(base, reds)
+            base |= self._fill_colours(fill, v) if fill else {}
+            assign = {(r + dr, c + dc): val for (r, c), val in base.items()}
+            clear = [(r + dr, c + dc) for r, c in (self.e_open - fill) | self.e_req]
+            if (dr, dc) != (0, 0):
+                clear += [p for p in self.yellow if p not in assign]
+            board = self._compose(assign, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
+            if board is None:
+                continue
+            kinds: list[str] = []
+            words = []
+            if (dr, dc) != (0, 0):
+                kinds.append("p1_translation")
+                words.append("moved the whole pattern " + shift_words(dr, dc))
+            if removed or turned:
+                kinds.append("p2_actions")
+            if removed:
+                words.append(f"took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
+            if turned:
+                words.append(f"changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
+            if fill:
+                kinds.insert(0, "either_actions")
+                words.append(f"dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}"
+                             + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
+            text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
+            q = self._question(tuple(kinds), board, YELLOW, text, ("clean", xs, tuple(reds), (dr, dc)),
+                               shift=dc if dr == 0 else 0, empty_test=xs)
+            q.at = (dr, dc)
+            return q
+        return None
 
     def _candidates(self) -> list[_Candidate]:
         """The questions that split the version space, scored by how evenly they split the
@@ -772,30 +847,42 @@ class ConditionLearner:
         return out
 
     def _clean_scored(self) -> list[_Candidate]:
-        """Clean combined questions, the most parts and the likeliest "no" (most to learn) first."""
-        out: list[_Candidate] = []
+        """Clean combined questions, the most parts and the likeliest "no" (most to learn) first.
+
+        The number of parts is known before a board is built, so plans with fewer parts
+        are only built when none with more gives a question that splits: the same
+        question wins as when all are built."""
         alive = self.vs.alive
         total = self.vs.mass(alive)
-        order = 0
-        for q, at, x, _ in self._clean_candidates():
-            order += 1
-            ans, _ = self.vs.evaluate_at(q.board, YELLOW, sorted(self.e_req), at)
-            base_no = alive & ~ans
-            if base_no.any():
-                if not (alive & ans).any():
+        e_req = sorted(self.e_req)
+        plans = self._clean_plans()
+        for level in sorted({plan[0] for plan in plans}, reverse=True):
+            out: list[_Candidate] = []
+            for order, (parts, x, reds, at, fill) in enumerate(plans):
+                if parts != level:
                     continue
-                gain = self.vs.mass(base_no) / total
-            elif x and self._empty_splits(x):
-                gain = 0.0
-            else:
-                continue
-            p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.e_open)
-            if self.pools or self._recheck_pool is not None:
-                p_no = 0.5
-            parts = int(bool(x)) + int(at != (0, 0)) + int("p2_actions" in q.kinds)
-            q.base = ans
-            out.append(_Candidate((0, -parts, -round(gain + p_no, 9), order), q))
-        return out
+                q = self._clean_question(x, reds, at, fill)
+                if q is None:
+                    continue
+                ans, _ = self.vs.evaluate_at(q.board, YELLOW, e_req, at)
+                base_no = alive & ~ans
+                if base_no.any():
+                    if not (alive & ans).any():
+                        continue
+                    gain = self.vs.mass(base_no) / total
+                elif x and self._empty_splits(x):
+                    gain = 0.0
+                else:
+                    continue
+                p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.e_open)
+                if self.pools or self._recheck_pool is not None:
+                    p_no = 0.5
+                assert parts == int(bool(x)) + int(at != (0, 0)) + int("p2_actions" in q.kinds)
+                q.base = ans
+                out.append(_Candidate((0, -parts, -round(gain + p_no, 9), order), q))
+            if out:
+                return out
+        return []
 
     def _empty_splits(self, x: frozenset) -> bool:
         if not (x & self.e_open):
