@@ -146,11 +146,12 @@ class VersionSpace:
         return {"T": int(a.any(axis=(1, 2)).sum()) > 1, "W": int(a.any(axis=(0, 2)).sum()) > 1}
 
     # -- evaluation ---------------------------------------------------------------
-    def _match_masks(self, board: Board, player: int, empty: list[Cell]) -> np.ndarray:
+    def _match_masks(self, board: Board | np.ndarray, player: int, empty: list[Cell]) -> np.ndarray:
         """``M[dr + rows - 1, dc + cols - 1]``: bitmask of demonstrated chips whose cell shifted
-        by (dr, dc) holds what they need, 0 where a cell of ``empty`` is off the board or filled."""
+        by (dr, dc) holds what they need, 0 where a cell of ``empty`` is off the board or filled.
+        ``board`` may be a grid in which other values than 0/1/2 mark cells not yet known."""
         rows, cols = self.rows, self.columns
-        g = board.grid
+        g = board.grid if isinstance(board, Board) else board
 
         def pad(a: np.ndarray) -> np.ndarray:
             p = np.zeros((3 * rows, 3 * cols), dtype=bool)
@@ -196,11 +197,13 @@ class VersionSpace:
             ans[:, YELLOW_ONLY] = yes_t
         return ans, spurious
 
-    def other_matches(self, board: Board, player: int, empty: list[Cell], at: tuple[int, int]) -> list[np.ndarray]:
+    def other_matches(self, board: Board | np.ndarray, player: int, empty: list[Cell],
+                      at: tuple[int, int]) -> list[np.ndarray]:
         """Per placement class T, the distinct match masks (holding a yellow chip) at the
         offsets T allows other than ``at``: ``evaluate_at``'s spurious[T, S] is "S is a
         subset of one of them". Kept small, so a board's can be remembered and tested
-        against each round's alive hypotheses cheaply (see ``spoiled``)."""
+        against each round's alive hypotheses cheaply (see ``spoiled``). On a grid with
+        unknown cells (see ``_match_masks``) these are the matches every completion has."""
         M = self._match_masks(board, player, empty)
         i, j = at[0] + self.rows - 1, at[1] + self.columns - 1
         if not (0 <= i < M.shape[0] and 0 <= j < M.shape[1]):

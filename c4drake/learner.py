@@ -442,6 +442,24 @@ class ConditionLearner:
             board.heights[c] = len(stack)
         return board
 
+    def _sure_grid(self, assign: dict[Cell, int], keep_clear: Iterable[Cell]) -> np.ndarray:
+        """What every layout of ``assign`` has: its chips, and empty cells from the first
+        cell kept clear above a column's chips up (fillers never pass it); 3 = not known."""
+        rows, cols = self.rows, self.columns
+        grid = np.full((rows, cols), 3, dtype=np.int8)
+        tops = [-1] * cols
+        for (r, c), v in assign.items():
+            if v and 0 <= r < rows and 0 <= c < cols:
+                grid[r, c] = v
+                tops[c] = max(tops[c], r)
+        clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
+        for c in range(cols):
+            for r in range(tops[c] + 1, rows):
+                if (r, c) in clear:
+                    grid[r:, c] = EMPTY
+                    break
+        return grid
+
     def _compose_plain(self, chips: dict[Cell, int]) -> Board:
         """The chips with supports only (gravity, no turn-order repair): for quick checks."""
         board = Board(self.rows, self.columns)
@@ -767,6 +785,9 @@ class ConditionLearner:
             clear = [(r + dr, c + dc) for r, c in (self.e_open - fill) | self.e_req]
             if (dr, dc) != (0, 0):
                 clear += [p for p in self.yellow if p not in assign]
+            if self.vs.spoiled(self.vs.other_matches(self._sure_grid(assign, clear), YELLOW, list(e_req), at),
+                               alive_sets):
+                continue  # the fixed cells alone already match elsewhere: no layout can be clean
             board = self._compose(assign, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
             if board is None:
                 continue
