@@ -81,6 +81,11 @@ class VersionSpace:
             allowed[:, BOTH] = False
         self.allowed = allowed
         self.miss = np.zeros(allowed.shape, dtype=np.int16)
+        self._alive_key: bytes | None = None
+        self._alive = self._alive_s = np.zeros(0)
+        # answers of the hypotheses to boards seen before, bounded to about 64 MB
+        self._answers: dict[tuple, tuple[np.ndarray, ...]] = {}
+        self._answers_cap = max(16, min(4096, (64 << 20) // (16 << self.n)))
         self.popcount = np.array([bin(int(s)).count("1") for s in self.S], dtype=np.int16)
         # prior plausibility, used only to choose questions (never to decide):
         # demonstrated yellow chips usually matter, red ones are usually supports,
@@ -99,8 +104,20 @@ class VersionSpace:
     # -- state ----------------------------------------------------------------
     @property
     def alive(self) -> np.ndarray:
-        m = np.where(self.allowed, self.miss, np.iinfo(np.int16).max)
-        return self.allowed & (m == m.min())
+        """The hypotheses with the fewest mismatches (read-only)."""
+        self._refresh()
+        return self._alive
+
+    def _refresh(self) -> None:
+        """Recompute the alive hypotheses only when ``miss`` changed: the learner reads
+        them many times per question."""
+        key = self.miss.tobytes()
+        if key != self._alive_key:
+            m = np.where(self.allowed, self.miss, np.iinfo(np.int16).max)
+            alive = self.allowed & (m == m.min())
+            alive.flags.writeable = False
+            self._alive, self._alive_key = alive, key
+            self._alive_s = self.S[np.nonzero(alive.any(axis=(0, 1)))[0]]
 
     def min_miss(self) -> int:
         return int(self.miss[self.allowed].min())
@@ -133,8 +150,8 @@ class VersionSpace:
 
     def bit_status(self, i: int) -> str:
         """'in', 'out' or 'open' for demonstrated chip ``i`` over alive hypotheses."""
-        s = self.S[np.nonzero(self.alive.any(axis=(0, 1)))[0]]
-        inside = (s >> i) & 1
+        self._refresh()
+        inside = (self._alive_s >> i) & 1
         if inside.all():
             return "in"
         if not inside.any():
@@ -173,9 +190,26 @@ class VersionSpace:
             y |= (self.S & ~int(m)) == 0
         return y
 
+    def _remember(self, key: tuple, arrays: tuple[np.ndarray, ...]) -> tuple[np.ndarray, ...]:
+        """Keep read-only answers for ``key``: questions are re-planned, and earlier answers
+        re-read, after every answer, mostly on the same boards."""
+        if len(self._answers) >= self._answers_cap:
+            self._answers.clear()
+        for a in arrays:
+            a.flags.writeable = False
+        self._answers[key] = arrays
+        return arrays
+
     def evaluate_at(self, board: Board, player: int, empty: list[Cell], at: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
         """For a board showing the pattern moved by ``at``: (answer[T, W, S] counting only
         that placement, spurious[T, S]: the chips match at another offset class T allows)."""
+        key = ("at", board.grid.tobytes(), player, tuple(empty), at)
+        if key not in self._answers:
+            self._remember(key, self._evaluate_at(board, player, empty, at))
+        ans, spurious = self._answers[key]
+        return ans, spurious
+
+    def _evaluate_at(self, board: Board, player: int, empty: list[Cell], at: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
         M = self._match_masks(board, player, empty)
         i, j = at[0] + self.rows - 1, at[1] + self.columns - 1
         if not (0 <= i < M.shape[0] and 0 <= j < M.shape[1]):
@@ -230,6 +264,13 @@ class VersionSpace:
 
     def evaluate(self, board: Board, player: int, empty_low: list[Cell], empty_high: list[Cell]) -> Evaluation:
         """Every hypothesis's answer to "is ``board`` a win for ``player``?" (any placement)."""
+        key = ("any", board.grid.tobytes(), player, tuple(empty_low), tuple(empty_high))
+        if key not in self._answers:
+            self._remember(key, self._evaluate(board, player, empty_low, empty_high))
+        low, high = self._answers[key]
+        return Evaluation(low, high)
+
+    def _evaluate(self, board: Board, player: int, empty_low: list[Cell], empty_high: list[Cell]) -> tuple[np.ndarray, np.ndarray]:
         o_r, o_c = self.rows - 1, self.columns - 1
         out = []
         for empty in (empty_low, list(empty_low) + list(empty_high)):
@@ -247,4 +288,4 @@ class VersionSpace:
             if player == 1:
                 ans[:, YELLOW_ONLY] = yes_t
             out.append(ans)
-        return Evaluation(out[0], out[1])
+        return out[0], out[1]
