@@ -2,23 +2,26 @@
 
 Run: python bench/learner.py [--quick]
 Prints, per family of truths, the mean and max questions per learned condition,
-CPU seconds per condition, how many were learned exactly (10,000 boards and
-300 random games each, both players) and how many stated-back conditions the
-teacher rejected; then the noisy-teacher recovery rate.
+the mean and max CPU seconds per condition (``time.process_time`` around each
+condition's questions and stated-back check, as the teach report gives it; one
+process), how many were learned exactly (10,000 boards and 300 random games each,
+both players) and how many stated-back conditions the teacher rejected; then the
+same figures for the random patterns of ``c4drake experiment variants`` at its
+default settings (CPU per pattern: the whole session); then the noisy-teacher
+recovery rate. The issue asks for under a second of CPU per condition.
 """
 from __future__ import annotations
 
 import argparse
 import random
 import sys
-import time
 from pathlib import Path
 from statistics import mean
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from c4drake.board import YELLOW  # noqa: E402
-from c4drake.experiments import agreement, random_pattern  # noqa: E402
+from c4drake.experiments import agreement, random_pattern, run_variants  # noqa: E402
 from c4drake.learner import teach  # noqa: E402
 from c4drake.rules import Condition, RuleSet, standard  # noqa: E402
 from c4drake.teacher import SimulatedTeacher  # noqa: E402
@@ -28,6 +31,7 @@ SQUARE = ((0, 0, "own"), (0, 1, "own"), (1, 0, "own"), (1, 1, "own"))
 
 
 def families(quick: bool) -> dict[str, list[RuleSet]]:
+    """The truths the tests teach (tests/test_learner.py), by family."""
     st = standard()
     rng = random.Random(11)
     variants = [
@@ -38,6 +42,7 @@ def families(quick: bool) -> dict[str, list[RuleSet]]:
         RuleSet([Condition("capped", ((0, 0, "own"), (1, 0, "own"), (2, 0, "own"), (3, 0, "empty")))]),
         RuleSet([Condition("gap", ((0, 0, "own"), (0, 1, "own"), (0, 2, "empty"), (0, 3, "own")))]),
         RuleSet([Condition("y-diag3", ((0, 0, "own"), (1, 1, "own"), (2, 2, "own")), "any", (YELLOW,))]),
+        RuleSet([Condition("yr", ((0, 0, "own"), (0, 1, "other"), (1, 0, "own")), ((0, 2),))]),
     ]
     return {
         "standard, each alone": [RuleSet([c]) for c in st.conditions],
@@ -48,6 +53,11 @@ def families(quick: bool) -> dict[str, list[RuleSet]]:
     }
 
 
+def condition_cpu(report: dict) -> list[float]:
+    """CPU seconds of every condition a session learned, rejected ones included."""
+    return [c["cpu_seconds"] for c in report["conditions"] + report.get("rejected_conditions", [])]
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer seeds, patterns and boards")
@@ -55,35 +65,42 @@ def main() -> int:
     args = ap.parse_args()
     seeds = 1 if args.quick else args.seeds
     boards, games = (2000, 50) if args.quick else (10000, 300)
-    print(f"{'family':24}{'conds':>6}{'q mean':>8}{'q max':>7}{'cpu s/cond':>12}{'cpu max':>9}{'exact':>9}{'rejected':>10}")
+    print(f"{'family':24}{'conds':>6}{'q mean':>8}{'q max':>7}{'cpu mean':>10}{'cpu max':>9}{'exact':>9}{'rejected':>10}")
     for name, truths in families(args.quick).items():
-        qs, cpu, exact, total, rejected, worst = [], 0.0, 0, 0, 0, 0.0
+        qs, cpu, exact, total, rejected = [], [], 0, 0, 0
         for i, truth in enumerate(truths):
             for seed in range(seeds if name != "random patterns" else 1):
-                t0 = time.process_time()
                 learned, report = teach(SimulatedTeacher(truth, seed=seed + i))
-                dt = time.process_time() - t0
-                cpu += dt
-                worst = max(worst, dt / max(len(report["conditions"]) + report["rejected"], 1))
+                cpu += condition_cpu(report)
                 qs += [c["questions"] for c in report["conditions"]]
                 rejected += report["rejected"]
                 exact += agreement(truth, learned, boards, games, seed=seed + i).ok
                 total += 1
-        n = max(len(qs), 1)
-        print(f"{name:24}{len(qs):>6}{mean(qs):>8.2f}{max(qs):>7}{cpu / n:>12.3f}{worst:>9.2f}{f'{exact}/{total}':>9}{rejected:>10}")
-    print(f"(exact = learned rules agree with the truth on {boards} boards and in {games} random games)")
+        print(f"{name:24}{len(qs):>6}{mean(qs):>8.2f}{max(qs):>7}{mean(cpu):>10.3f}{max(cpu):>9.3f}"
+              f"{f'{exact}/{total}':>9}{rejected:>10}")
+    print(f"(cpu in seconds per condition; exact = learned rules agree with the truth on {boards} boards "
+          f"and in {games} random games)")
+    res = run_variants(patterns=10 if args.quick else 50)["ours"]
+    exact_share = f"{res['exact']}/{res['patterns']}"
+    print(f"{'experiment variants':24}{res['patterns']:>6}{res['questions_mean']:>8.2f}{res['questions_max']:>7}"
+          f"{res['cpu_seconds_per_pattern']:>10.3f}{res['cpu_seconds_max']:>9.3f}{exact_share:>9}"
+          f"   (cpu per pattern; exact on 600 boards; recognised {res['recognised']}/{res['decided']}, "
+          f"false alarms {res['false_alarms']})")
     for noise in (0.05, 0.1):
         ok = n = flips = q = 0
+        cpu = []
         for seed in range(5 if args.quick else 20):
             truth = RuleSet([standard().conditions[seed % 4]])
             teacher = SimulatedTeacher(truth, seed=seed, noise=noise)
             learned, report = teach(teacher)
+            cpu += condition_cpu(report)
             ok += agreement(truth, learned, 2000, 50, seed).ok
             n += 1
             flips += teacher.flipped
             q += report["questions_total"]
         print(f"noise {noise}: exact rule recovered in {ok}/{n} sessions; {flips} answers flipped; "
-              f"{q / n:.1f} questions per session (relearning after a rejected statement included)")
+              f"{q / n:.1f} questions per session (relearning after a rejected statement included); "
+              f"cpu per condition mean {mean(cpu):.3f} s, max {max(cpu):.3f} s")
     return 0
 
 

@@ -81,6 +81,14 @@ class VersionSpace:
             allowed[:, BOTH] = False
         self.allowed = allowed
         self.miss = np.zeros(allowed.shape, dtype=np.int16)
+        # index arrays that read every shifted copy of the demonstrated cells at once
+        self._k_rows = 1 + np.arange(2 * rows - 1)[None, :, None]
+        self._k_cols = 1 + np.arange(2 * columns - 1)[None, None, :]
+        self._shifted = ((np.array([r for r, _ in self.cells])[:, None, None] + self._k_rows) * 3 * columns
+                         + np.array([c for _, c in self.cells])[:, None, None] + self._k_cols)
+        own_cell = (np.arange(self.n) < self.ny)[:, None, None]
+        self._wants = {p: np.where(own_cell, p, other(p)).astype(np.int8) for p in (1, 2)}
+        self._bit_weight = (np.int64(1) << np.arange(self.n, dtype=np.int64))[:, None, None]
         self._alive_key: bytes | None = None
         self._alive = self._alive_s = np.zeros(0)
         # answers of the hypotheses to boards seen before, bounded to about 64 MB
@@ -170,19 +178,17 @@ class VersionSpace:
         rows, cols = self.rows, self.columns
         g = board.grid if isinstance(board, Board) else board
 
-        def pad(a: np.ndarray) -> np.ndarray:
-            p = np.zeros((3 * rows, 3 * cols), dtype=bool)
-            p[rows:2 * rows, cols:2 * cols] = a
-            return p
-
-        own, oth, emp = pad(g == player), pad(g == other(player)), pad(g == 0)
-        M = np.zeros((2 * rows - 1, 2 * cols - 1), dtype=np.int64)
-        for i, (r, c) in enumerate(self.cells):
-            M |= (own if i < self.ny else oth)[r + 1:r + 2 * rows, c + 1:c + 2 * cols].astype(np.int64) << i
-        ok = np.ones(M.shape, dtype=bool)
-        for r, c in empty:
-            ok &= emp[r + 1:r + 2 * rows, c + 1:c + 2 * cols]
-        return np.where(ok, M, 0)
+        padded = np.full((3 * rows, 3 * cols), -1, dtype=np.int8)  # -1: off the board
+        padded[rows:2 * rows, cols:2 * cols] = g
+        # match[i, dr + rows - 1, dc + cols - 1]: demonstrated chip i moved by (dr, dc) finds what it needs
+        match = padded.ravel()[self._shifted] == self._wants[player]
+        M = (match * self._bit_weight).sum(axis=0)
+        if empty:
+            er = np.array([r for r, _ in empty])[:, None, None]
+            ec = np.array([c for _, c in empty])[:, None, None]
+            ok = (padded[er + self._k_rows, ec + self._k_cols] == 0).all(axis=0)
+            M = np.where(ok, M, 0)
+        return M
 
     def _subsets_of_any(self, masks: np.ndarray) -> np.ndarray:
         y = np.zeros(self.S.shape, dtype=bool)

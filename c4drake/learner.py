@@ -33,6 +33,7 @@ the teacher has no other way.
 from __future__ import annotations
 
 import random
+import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Iterable, Iterator, NamedTuple, Sequence
 
@@ -1178,6 +1179,8 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
     Pre-win questions, then for each demonstration the questions and the
     stated-back check, then "is there another way to win?" until the teacher
     says no. A condition the teacher rejects is dropped and demonstrated again.
+    Each report entry holds ``cpu_seconds``, the process CPU time that condition took
+    (its questions, answers and the stated-back check), so speed can be checked per condition.
     """
     say = log or (lambda s: None)
     players = teacher.players()
@@ -1200,6 +1203,7 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
             say("Teacher: No, there is no other way to win.")
             break
         say("Teacher: (drops chips) I am done.\n" + "\n".join(demo.to_text()))
+        started = time.process_time()
         learner = ConditionLearner(demo, learned, budget, question_types)
         while (q := learner.next_question()) is not None:
             ans = teacher.is_win(q.board, q.player)
@@ -1217,7 +1221,8 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
         say(f"Robot: Is that right?  Teacher: {'yes' if ok else 'no'}")
         report["contradictions"] += learner.contradictions
         entry = {"name": cond.name, "questions": len(learner.history), "description": learner.describe(),
-                 "confirmed": ok, "unconfirmed": unsure}
+                 "confirmed": ok, "unconfirmed": unsure,
+                 "cpu_seconds": round(time.process_time() - started, 4)}
         report["questions_total"] += len(learner.history)
         if not ok:
             report["rejected"] += 1
