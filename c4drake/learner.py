@@ -42,7 +42,7 @@ import numpy as np
 from .board import EMPTY, NAME, RED, YELLOW, Board
 from .gametree import Branch, GameTree, board_to_branch, is_legal_stacks
 from .hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, Evaluation, VersionSpace
-from .rules import Condition, RuleSet
+from .rules import Condition, RuleSet, bit
 
 ALL: tuple[str, ...] = ("p1_count", "p1_translation", "p2_actions", "either_actions", "colour")
 KIND_WORDS = {"p1_count": "which yellow chips are needed", "p1_translation": "where the pattern may be placed",
@@ -159,6 +159,11 @@ class ConditionLearner:
         self._other_matches: dict[tuple, list[np.ndarray]] = {}
         self._random: dict[tuple, tuple[random.Random, list[Board | None]]] = {}
         self._known_wins: dict[tuple[bytes, int], bool] = {}
+        # each cell's bitboard bit (rules.bit), to test known conditions without rules.bitboards
+        self._cell_bits: np.ndarray | None = None
+        if (self.rows + 1) * self.columns <= 63:
+            self._cell_bits = np.array([[1 << bit(r, c, self.rows) for c in range(self.columns)]
+                                        for r in range(self.rows)], dtype=np.int64)
 
     # -- the candidate empty cells ------------------------------------------------
     def _candidate_empties(self) -> list[Cell]:
@@ -404,7 +409,11 @@ class ConditionLearner:
                 return None
         clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
         busy = {c for _, c in assign} | {c for _, c in clear}
-        far = [-min(min((abs(c - b) for b in busy), default=3), 3) for c in range(cols)]
+        near_busy = [3] * cols  # columns from the pattern, capped at 3
+        for b in busy:
+            for c in range(max(0, b - 2), min(cols, b + 3)):
+                near_busy[c] = min(near_busy[c], abs(c - b))
+        far = [-d for d in near_busy]
         for colour in fillers:
             best, best_key = None, None
             for c in range(cols):
@@ -515,7 +524,12 @@ class ConditionLearner:
             return False
         key = (board.grid.tobytes(), player)
         if key not in self._known_wins:
-            self._known_wins[key] = self.known.is_win(board, player)
+            if self._cell_bits is None:
+                self._known_wins[key] = self.known.is_win(board, player)
+            else:
+                mine = int(self._cell_bits[board.grid == player].sum())
+                theirs = int(self._cell_bits[board.grid == 3 - player].sum())
+                self._known_wins[key] = self.known.wins_bits(mine, theirs, player)
         return self._known_wins[key]
 
     # -- candidate questions ---------------------------------------------------------
