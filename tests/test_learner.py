@@ -15,7 +15,7 @@ import pytest
 
 from c4drake.board import RED, YELLOW, Board
 from c4drake.experiments import agreement, random_pattern
-from c4drake.gametree import board_to_branch, branch_to_board, is_legal_position
+from c4drake.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position, is_legal_stacks
 from c4drake.learner import ALL, ConditionLearner, Question, learn_condition, teach
 from c4drake.rules import Condition, RuleSet, standard
 from c4drake.teacher import SimulatedTeacher, same_meaning
@@ -250,3 +250,100 @@ def test_teach_command_writes_rules_and_report(tmp_path) -> None:
     bad = subprocess.run([sys.executable, "-m", "c4drake.cli", "teach", "--truth", str(truth), "--out", str(out),
                           "--noise", "0.7"], capture_output=True, text=True)
     assert bad.returncode == 2 and "noise must be in" in bad.stderr
+
+
+# -- what keeps the learner fast must not change what it asks ----------------------------
+
+def _forget(learner: ConditionLearner) -> None:
+    """Drop everything the learner remembers between questions (layouts, answers, legality)."""
+    for memo in (learner._layouts, learner._composed, learner._frames, learner._random,
+                 learner._other_matches, learner._known_wins, learner.vs._answers):
+        memo.clear()
+    learner.vs._alive_key = None
+    is_legal_stacks.cache_clear()
+
+
+@pytest.mark.parametrize("case", ["anti-diagonal, three known", "random pattern", "needs an empty gap",
+                                  "shown, with a red chip"])
+def test_remembered_work_never_changes_the_questions(case: str) -> None:
+    known = None
+    if case == "anti-diagonal, three known":
+        truth = RuleSet(standard().conditions + [Condition("square", SQUARE)])
+        known = RuleSet(standard().conditions[:3])
+    elif case == "random pattern":
+        truth = RuleSet([random_pattern(random.Random(7), "p")])
+    else:
+        truth = VARIANTS[case]
+    demo = SimulatedTeacher(truth, seed=2).demonstrate(known)
+    remembering, forgetting = ConditionLearner(demo, known), ConditionLearner(demo, known)
+    asked = 0
+    while True:
+        q = remembering.next_question()
+        _forget(forgetting)
+        q2 = forgetting.next_question()
+        assert (q is None) == (q2 is None)
+        if q is None:
+            break
+        assert (q.board, q.player, q.kinds, q.change, q.calls) == (q2.board, q2.player, q2.kinds, q2.change, q2.calls)
+        yes = truth.is_win(q.board, q.player)
+        remembering.answer(q, yes)
+        forgetting.answer(q2, yes)
+        asked += 1
+    assert asked >= 4
+    assert remembering.result().to_dict() == forgetting.result().to_dict()
+
+
+def _random_request(rng: random.Random) -> tuple[dict, list]:
+    """Chips (0 = keep empty) low on the board, sometimes one off it, and cells to keep clear."""
+    assign = {}
+    for _ in range(rng.randint(1, 7)):
+        assign[(rng.randint(0, 4), rng.randint(-1 if rng.random() < 0.05 else 0, 6))] = rng.choice((1, 1, 2, 2, 0))
+    clear = [(rng.randint(0, 5), rng.randint(0, 6)) for _ in range(rng.randint(0, 8))]
+    return assign, clear
+
+
+def test_layouts_refused_from_counts_alone_are_really_impossible() -> None:
+    """``_cannot_lay_out`` only refuses layouts that ``_layout`` cannot build, and every layout
+    holds what ``_sure_grid`` says all of them hold: the shortcuts change no question."""
+    learner = ConditionLearner(Board.from_text(["......."] * 5 + ["YYYY..."]))
+    rng = random.Random(3)
+    refused = built = 0
+    for _ in range(300):
+        assign, clear = _random_request(rng)
+        key, clear_key = tuple(sorted(assign.items())), tuple(sorted(set(clear)))
+        sure = learner._sure_grid(assign, clear)
+        boards = [learner._layout(assign, clear, 0, -1, rng.randint(0, 2), random.Random(k), rng.random() < 0.5)
+                  for k in range(3)]
+        for support in (0, YELLOW, RED):
+            for pairs in range(4):
+                for lead in (False, True):
+                    board = learner._layout(assign, clear, 0, support, pairs, None, lead)
+                    if learner._cannot_lay_out(assign, key, clear, clear_key, support, pairs, lead):
+                        assert board is None, (assign, clear, support, pairs, lead)
+                        refused += 1
+                    boards.append(board)
+        for board in boards:
+            if board is not None:
+                built += 1
+                fixed = sure != 3
+                assert (board.grid[fixed] == sure[fixed]).all(), (assign, clear)
+    assert refused > 100 and built > 100
+
+
+def test_remembered_legality_agrees_with_building_the_branch() -> None:
+    rng = random.Random(4)
+    legal = 0
+    for _ in range(400):
+        board = Board()
+        for _ in range(rng.randint(0, 20)):
+            col = rng.choice(board.legal_moves())
+            board.drop(col, rng.choice((YELLOW, RED)) if rng.random() < 0.3 else (YELLOW if len(board.history) % 2 == 0 else RED))
+        for effort in (150, 20000):
+            try:
+                board_to_branch(board, effort=effort)
+                expected = True
+            except GameTreeError:
+                expected = False
+            assert is_legal_position(board, effort) == expected, (board.to_text(), effort)
+            legal += expected
+    assert 0 < legal < 800
