@@ -324,7 +324,7 @@ def is_legal_position(board: Board, effort: int = 20000) -> bool:
     return is_legal_stacks(stacks, effort)
 
 
-@lru_cache(maxsize=1 << 16)
+@lru_cache(maxsize=1 << 14)
 def is_legal_stacks(stacks: tuple[tuple[int, ...], ...], effort: int = 20000) -> bool:
     """``is_legal_position`` for column stacks (bottom chip first), remembered: the
     learner asks about the same few thousand layouts again and again."""

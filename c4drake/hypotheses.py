@@ -276,7 +276,8 @@ class VersionSpace:
         low, high = self._answers[key]
         return Evaluation(low, high)
 
-    def _evaluate(self, board: Board, player: int, empty_low: list[Cell], empty_high: list[Cell]) -> tuple[np.ndarray, np.ndarray]:
+    def _evaluate(self, board: Board, player: int, empty_low: list[Cell],
+                  empty_high: list[Cell]) -> tuple[np.ndarray, np.ndarray]:
         o_r, o_c = self.rows - 1, self.columns - 1
         out = []
         for empty in (empty_low, list(empty_low) + list(empty_high)):
