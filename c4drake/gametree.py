@@ -25,7 +25,6 @@ when no other column has room.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from functools import lru_cache
 from typing import Iterable, Iterator, Sequence
 
 from .board import NAME, RED, YELLOW, Board, BoardError, other
@@ -324,10 +323,9 @@ def is_legal_position(board: Board, effort: int = 20000) -> bool:
     return is_legal_stacks(stacks, effort)
 
 
-@lru_cache(maxsize=1 << 14)
-def is_legal_stacks(stacks: tuple[tuple[int, ...], ...], effort: int = 20000) -> bool:
-    """``is_legal_position`` for column stacks (bottom chip first), remembered: the
-    learner asks about the same few thousand layouts again and again."""
+def is_legal_stacks(stacks: Sequence[Sequence[int]], effort: int = 20000) -> bool:
+    """``is_legal_position`` for column stacks (bottom chip first), without building a
+    board or a branch: the learner checks thousands of candidate layouts."""
     ny = sum(st.count(YELLOW) for st in stacks)
     nr = sum(st.count(RED) for st in stacks)
     if not (ny == nr or ny == nr + 1):
@@ -335,6 +333,9 @@ def is_legal_stacks(stacks: tuple[tuple[int, ...], ...], effort: int = 20000) ->
     total = ny + nr
     if total and not any(st and st[0] == YELLOW for st in stacks):
         return False
+    last = YELLOW if total % 2 else RED
+    if total and not any(st and st[-1] == last for st in stacks):
+        return False  # the last move's chip must lie on top of some column: no search needed
     lists = [list(st) for st in stacks]
     return (_earliest_deadline_order(lists, total) is not None
             or _search_order(lists, total, False, effort) is not None)

@@ -159,6 +159,7 @@ class ConditionLearner:
         self._other_matches: dict[tuple, list[np.ndarray]] = {}
         self._random: dict[tuple, tuple[random.Random, list[Board | None]]] = {}
         self._known_wins: dict[tuple[bytes, int], bool] = {}
+        self._legal: dict[tuple, bool] = {}
         # each cell's bitboard bit (rules.bit), to test known conditions without rules.bitboards
         self._cell_bits: np.ndarray | None = None
         if (self.rows + 1) * self.columns <= 63:
@@ -444,7 +445,10 @@ class ConditionLearner:
             if best is None:
                 return None
             stacks[best].append(colour)
-        if not is_legal_stacks(tuple(tuple(st) for st in stacks), 150):
+        key = tuple(tuple(st) for st in stacks)
+        if key not in self._legal:
+            self._legal[key] = is_legal_stacks(key, 150)
+        if not self._legal[key]:
             return None
         board = Board(rows, cols)
         for c, stack in enumerate(stacks):
@@ -786,10 +790,12 @@ class ConditionLearner:
         e_req = tuple(sorted(self.e_req))
         alive_sets = self.vs.alive_sets()
 
-        def clean(b: Board) -> bool:
-            key = (b.grid.tobytes(), e_req, at)
+        def clean(b: Board | np.ndarray) -> bool:
+            """No alive hypothesis matches elsewhere (on a sure grid: in every layout)."""
+            grid = b.grid if isinstance(b, Board) else b
+            key = (grid.tobytes(), e_req, at)
             if key not in self._other_matches:
-                self._other_matches[key] = self.vs.other_matches(b, YELLOW, list(e_req), at)
+                self._other_matches[key] = self.vs.other_matches(grid, YELLOW, list(e_req), at)
             return not self.vs.spoiled(self._other_matches[key], alive_sets)
 
         for v in ((4, 5, 0, 1, 2, 3) if fill else (0,)):
@@ -800,8 +806,7 @@ class ConditionLearner:
             clear = [(r + dr, c + dc) for r, c in (self.e_open - fill) | self.e_req]
             if (dr, dc) != (0, 0):
                 clear += [p for p in self.yellow if p not in assign]
-            if self.vs.spoiled(self.vs.other_matches(self._sure_grid(assign, clear), YELLOW, list(e_req), at),
-                               alive_sets):
+            if not clean(self._sure_grid(assign, clear)):
                 continue  # the fixed cells alone already match elsewhere: no layout can be clean
             board = self._compose(assign, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
             if board is None:

@@ -15,7 +15,7 @@ import pytest
 
 from c4drake.board import RED, YELLOW, Board
 from c4drake.experiments import agreement, random_pattern
-from c4drake.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position, is_legal_stacks
+from c4drake.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position
 from c4drake.learner import ALL, ConditionLearner, Question, learn_condition, teach
 from c4drake.rules import Condition, RuleSet, standard
 from c4drake.teacher import SimulatedTeacher, same_meaning
@@ -257,10 +257,9 @@ def test_teach_command_writes_rules_and_report(tmp_path) -> None:
 def _forget(learner: ConditionLearner) -> None:
     """Drop everything the learner remembers between questions (layouts, answers, legality)."""
     for memo in (learner._layouts, learner._composed, learner._frames, learner._random,
-                 learner._other_matches, learner._known_wins, learner.vs._answers):
+                 learner._other_matches, learner._known_wins, learner._legal, learner.vs._answers):
         memo.clear()
     learner.vs._alive_key = None
-    is_legal_stacks.cache_clear()
 
 
 @pytest.mark.parametrize("case", ["anti-diagonal, three known", "random pattern", "needs an empty gap",
