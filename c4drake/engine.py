@@ -24,7 +24,11 @@ Levels (``Engine.choose(level=...)``):
   search in the limit picks the move. Over 34 empty cells it deepens first.
 
 The heuristic counts, for each side, the placements still open (no cell
-spoiled by the wrong chip), weighted by how few cells each one still misses.
+spoiled by the wrong chip), weighted by how few cells each one still misses;
+a placement one chip short is a threat on its cell, worth most on the rows
+that alternating play leaves its owner (the zugzwang that decides filled-up
+boards), less above an opponent's threat, and a win next ply for the side to
+move where it can be played now. ``paper`` leaves threats out (``PAPER_WEIGHTS``).
 """
 from __future__ import annotations
 
@@ -45,9 +49,15 @@ SCALE = _jit_kernel.SCALE
 EXACT_DEPTH = _jit_kernel.EXACT_DEPTH
 INF = SCALE * 1000
 LEVELS: tuple[str | int, ...] = ("paper", 1, 2, 3, 4, 5, "perfect")
-# heuristic weight by cells a placement still misses; chosen by depth-6-vs-paper matches
-# (empty lines counting for nothing mattered most: 0,64,16,4,1 left depth 6 no better than depth 2)
-WEIGHTS = (0, 200, 20, 2, 0)
+# evaluation weights (search_kernel.Tables.weight): an open placement missing 1-4 cells,
+# then a threat cell on / off its owner's row parity, above an opponent's threat, playable now.
+# Chosen by depth-8 matches against `paper`, 600 games each, losses of 600: plain counts
+# (200, 20, 2) 103; parity 600/150 41; 400/100 with threats above the opponent's at 100: 31;
+# and the playable-threat bonus 1000: 22 (500: 27, 3000: 27)
+WEIGHTS = (0, 200, 20, 2, 0, 400, 100, 100, 1000)
+# the `paper` level's evaluation stays the plain count of open placements, so
+# improving the robot's own evaluation never makes the baseline it is measured against stronger
+PAPER_WEIGHTS = (0, 200, 20, 2, 0, 0, 0, 0, 0)
 MAX_JIT_BITS = 62  # keys stay below 2**63 in numba's int64
 
 # level -> (fixed depth or None for "until the time runs out", noise sigma, chance of a random move)
@@ -149,9 +159,12 @@ class Engine:
     """Negamax with alpha-beta, iterative deepening, a transposition table and
     exact solving, compiled from one rule set."""
 
-    def __init__(self, rules: RuleSet, tt_bits: int = 20, pure: bool = False) -> None:
-        """``pure`` forces the uncompiled kernel (tests compare the two back ends)."""
+    def __init__(self, rules: RuleSet, tt_bits: int = 20, pure: bool = False,
+                 weights: tuple[int, ...] = WEIGHTS) -> None:
+        """``pure`` forces the uncompiled kernel (tests compare the two back ends);
+        ``weights`` replaces the evaluation weights (benches tune them)."""
         self.rules = rules
+        self.weights = tuple(weights)
         self.rows, self.columns = rules.rows, rules.columns
         R, C = self.rows, self.columns
         self.bits = C * (R + 1)
@@ -215,10 +228,14 @@ class Engine:
         oth_ptr, oth_idx = csr(oth_lists)
         bottom = sum(1 << (c * (R + 1)) for c in range(C))
         self.has_other, self.has_empty = has_other, has_empty
+        # alternating play gives the first player the odd rows counted from 1 (r = 0, 2, ...)
+        parity = [sum(1 << (c * (R + 1) + r) for c in range(C) for r in range(R) if r % 2 == q) for q in (0, 1)]
         arr = self._int_array
-        self.T = self.k.Tables(arr(own or [0]), arr(oth or [0]), arr(emp or [0]), arr(lo), arr(size or [0]),
-                               arr(WEIGHTS), arr(own_ptr), arr(own_idx), arr(oth_ptr), arr(oth_idx),
-                               arr([R, C, B, self.cells, has_other, has_empty, bottom]), arr(self.order))
+        self.T, self.T_paper = (
+            self.k.Tables(arr(own or [0]), arr(oth or [0]), arr(emp or [0]), arr(lo), arr(size or [0]),
+                          arr(w), arr(parity), arr(own_ptr), arr(own_idx), arr(oth_ptr), arr(oth_idx),
+                          arr([R, C, B, self.cells, has_other, has_empty, bottom]), arr(self.order))
+            for w in (self.weights, PAPER_WEIGHTS))
         n_tt = 1 << (min(tt_bits, 16) if self.pure else tt_bits)
         if self.pure:
             self.tt = self.k.TT([0] * n_tt, [0] * n_tt, [0] * n_tt, [0] * n_tt, [0] * n_tt)
@@ -265,9 +282,12 @@ class Engine:
     def _aborted(self) -> bool:
         return bool(self.cnt[1])
 
-    def _move_value(self, pos: _Position, c: int, depth: int, alpha: int, beta: int, use_tt: bool = True) -> int:
-        """Score of playing column c for the side to move (spec outcome order first)."""
-        k, T, R = self.k, self.T, self.rows
+    def _move_value(self, pos: _Position, c: int, depth: int, alpha: int, beta: int, use_tt: bool = True,
+                    T: Any = None) -> int:
+        """Score of playing column c for the side to move (spec outcome order first);
+        ``T`` the compiled tables to search with (the robot's own by default)."""
+        k, R = self.k, self.rows
+        T = self.T if T is None else T
         h = int(pos.hts[c])
         b = c * (R + 1) + h
         nm = pos.mine | (1 << b)
@@ -344,11 +364,11 @@ class Engine:
         return best
 
     # -- heuristic search ---------------------------------------------------
-    def _root_values(self, pos: _Position, depth: int, use_tt: bool) -> dict[int, int] | None:
+    def _root_values(self, pos: _Position, depth: int, use_tt: bool, T: Any = None) -> dict[int, int] | None:
         """Full-window value of every move (for levels that add noise); None on abort."""
         vals = {}
         for c in pos.legal:
-            vals[c] = self._move_value(pos, c, depth, -INF, INF, use_tt)
+            vals[c] = self._move_value(pos, c, depth, -INF, INF, use_tt, T)
             if self._aborted():
                 return None
         return vals
@@ -396,8 +416,8 @@ class Engine:
         seeded = rng is not None
         rng = _rng(rng)
         if level == "paper":
-            vals = self._root_values(pos, 2, use_tt=False)
-            choice = self._from_values(pos, vals, 2, 0.0, 0.0, rng if seeded else None, t0)
+            vals = self._root_values(pos, 2, use_tt=False, T=self.T_paper)
+            choice = self._from_values(pos, vals, 2, 0.0, 0.0, rng if seeded else None, t0, self.T_paper)
         elif level in (1, 2, 3, 4):
             depth, sigma, p_random = _LEVEL_PLAN[level]
             vals = self._root_values(pos, depth, use_tt=True)
@@ -408,17 +428,19 @@ class Engine:
         return choice
 
     def _from_values(self, pos: _Position, vals: dict[int, int] | None, depth: int, sigma: float,
-                     p_random: float, rng: Any, t0: float) -> Choice:
+                     p_random: float, rng: Any, t0: float, T: Any = None) -> Choice:
         if vals is None:  # out of time even at this depth: fall back to a shallower look
             self.ctrl[0] = time.perf_counter() + 3600
             self.cnt[1] = 0
-            vals = self._root_values(pos, 1, use_tt=False)
+            vals = self._root_values(pos, 1, use_tt=False, T=T)
             depth = 1
         top = max(vals.values())
         best = [c for c in pos.legal if vals[c] == top]
-        # level 1 may blunder anywhere; level 2 only when it sees no forced win
+        # level 1 may blunder anywhere; level 2 only when it sees no forced win, and never
+        # into a loss it sees (so it still blocks a threat on the board)
         if p_random and (depth == 1 or top < SCALE) and _uniform(rng) < p_random:
-            col = _pick(rng, pos.legal)
+            safe = [c for c in pos.legal if depth == 1 or vals[c] > -SCALE]
+            col = _pick(rng, safe or pos.legal)
         elif sigma:
             noisy = {c: v + _gauss(rng, sigma) for c, v in vals.items()}
             col = max(pos.legal, key=lambda c: noisy[c])

@@ -44,12 +44,16 @@ CHECK_EVERY = 1023  # nodes between clock reads (mask)
 # Compiled rule set. All int64 arrays (lists of ints in the pure copy).
 #   own/oth/emp: masks per placement, player 0 (yellow) first, then player 1
 #   pl_lo: [0, n_yellow, n_yellow + n_red] placement index bounds
-#   size: own + other cell count per placement; weight: eval weight by cells missing
+#   size: own + other cell count per placement
+#   weight: evaluation weights: [0..4] a live placement missing that many cells (2+),
+#           then a threat cell on the owner's row parity, one off it, a threat
+#           right above another, and "the side to move can win now"
+#   parity: per player, the cells of the rows alternating play leaves to it
 #   own_ptr/own_idx: CSR, key p*B + bit -> placements of p with an own cell there
 #   oth_ptr/oth_idx: same for "other" cells
 #   geo: [rows, columns, B (bits), cells, has_other, has_empty, bottom_all]
 #   order: columns, centre first
-Tables = namedtuple("Tables", "own oth emp pl_lo size weight own_ptr own_idx oth_ptr oth_idx geo order")
+Tables = namedtuple("Tables", "own oth emp pl_lo size weight parity own_ptr own_idx oth_ptr oth_idx geo order")
 # Transposition table arrays.
 TT = namedtuple("TT", "key val flag depth move")
 
@@ -117,25 +121,66 @@ def threats(T, p, mine, theirs):
 @jit
 def evaluate(T, mine, theirs, p):
     """Heuristic for the side to move: its live placements minus the opponent's,
-    each weighted by how few cells it still misses."""
+    each weighted by how few cells it still misses.
+
+    A placement one chip short is a threat on its missing cell, counted once per
+    cell however many placements share it. Threats are what decides a filled-up
+    board (zugzwang): with alternating play the first player ends up with the
+    cells of odd rows counted from 1, the second with the even ones, so a threat
+    on its own parity is worth far more. Two threats one above the other win
+    outright once the lower one is reached, and one the side to move can
+    complete now is a win next ply.
+    """
     occ = mine | theirs
+    W = T.weight
+    cells_count = W[5] != 0 or W[6] != 0  # else a threat is just a placement missing one
     s = 0
+    thr0 = 0
+    thr1 = 0
     for side in range(2):
         q = p if side == 0 else 1 - p
         a = mine if side == 0 else theirs
         z = theirs if side == 0 else mine
         acc = 0
+        thr = 0
         for i in range(T.pl_lo[q], T.pl_lo[q + 1]):
             o = T.own[i]
             t = T.oth[i]
             if (o & z) != 0 or (t & a) != 0 or (occ & T.emp[i]) != 0:
                 continue
             missing = T.size[i] - popcount(o & a) - popcount(t & z)
-            if missing < 1:
+            if missing <= 1:
+                need = o & ~a
+                if cells_count and missing == 1 and (t & z) == t and need != 0:
+                    thr |= need
+                    continue
                 missing = 1
-            if missing < len(T.weight):
-                acc += T.weight[missing]
-        s += acc if side == 0 else -acc
+            if missing < 5:
+                acc += W[missing]
+        if side == 0:
+            thr0 = thr
+            s += acc
+        else:
+            thr1 = thr
+            s -= acc
+    playable = (occ + T.geo[6]) & ~occ
+    cells_mask = T.parity[0] | T.parity[1]
+    for side in range(2):
+        q = p if side == 0 else 1 - p
+        thr = thr0 if side == 0 else thr1
+        above = ((thr1 if side == 0 else thr0) << 1) & cells_mask
+        for r in range(T.geo[0]):  # every cell above one of the opponent's threats
+            above = above | ((above << 1) & cells_mask)
+        dead = thr & above
+        live = thr & ~dead
+        good = live & T.parity[q]
+        v = W[5] * popcount(good) + W[6] * popcount(live & ~good) + W[7] * popcount(dead)
+        if side == 0:
+            if (thr & playable) != 0:
+                v += W[8]
+            s += v
+        else:
+            s -= v
     if s >= SCALE:
         s = SCALE - 1
     if s <= -SCALE:

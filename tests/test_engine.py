@@ -161,3 +161,55 @@ def test_experiment_standard_registers_under_an_experiment_parser(capsys, monkey
     assert args.func(args) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["paper_level"]["wins"] + data["paper_level"]["losses"] + data["paper_level"]["draws"] == 1
+
+
+def _chips(rows: int, cells: list[tuple[int, int]]) -> int:
+    return sum(1 << (c * (rows + 1) + r) for r, c in cells)
+
+
+@pytest.mark.parametrize("row,good", [(2, True), (1, False)])
+def test_threat_counts_by_the_row_parity_alternating_play_leaves_its_owner(row, good):
+    """Yellow (first to move) keeps the odd rows counted from 1; red the even ones."""
+    weights = (0, 0, 0, 0, 0, 400, 100, 7, 0)  # threat terms only
+    eng = Engine(standard(), weights=weights)
+    three = _chips(6, [(row, 0), (row, 1), (row, 2)])  # threat at (row, 3), not playable
+    yellow_value = 400 if good else 100
+    assert int(eng.k.evaluate(eng.T, three, 0, 0)) == yellow_value  # yellow's chips, yellow to move
+    assert int(eng.k.evaluate(eng.T, 0, three, 1)) == -yellow_value  # the same, red to move
+    # red's own parity is the other one
+    assert int(eng.k.evaluate(eng.T, three, 0, 1)) == (100 if good else 400)
+
+
+def test_threat_above_an_opponent_threat_and_a_playable_threat():
+    weights = (0, 0, 0, 0, 0, 400, 100, 7, 1000)
+    eng = Engine(standard(), weights=weights)
+    yellow = _chips(6, [(2, 0), (2, 1), (2, 2)])  # threat at (2, 3)
+    red = _chips(6, [(1, 4), (1, 5), (1, 6)])  # threat at (1, 3), right below yellow's
+    # yellow's threat sits above red's: worth the "dead" weight; red's on its own parity
+    assert int(eng.k.evaluate(eng.T, yellow, red, 0)) == 7 - 400
+    low = _chips(6, [(0, 0), (0, 1), (0, 2)])  # threat at (0, 3): yellow can play it now
+    assert int(eng.k.evaluate(eng.T, low, 0, 0)) == 400 + 1000
+    assert int(eng.k.evaluate(eng.T, low, 0, 1)) == 100 + 1000  # red's, off its parity
+    assert int(eng.k.evaluate(eng.T, 0, low, 1)) == -400  # only the side to move wins next ply
+
+
+def test_paper_level_evaluation_is_the_plain_count_of_open_placements():
+    """The baseline does not get stronger when the robot's own evaluation does."""
+    rules = standard()
+    eng = Engine(rules)
+    weights = (0, 200, 20, 2, 0)
+    rng = random.Random(4)
+    for _ in range(200):
+        board = Board()
+        for _ in range(rng.randint(0, 20)):
+            legal = board.legal_moves()
+            board.drop(rng.choice(legal), YELLOW if sum(board.heights) % 2 == 0 else RED)
+        from c4drake.rules import bitboards
+        y, r = bitboards(board)
+        expect = 0
+        for q, (a, z) in enumerate(((y, r), (r, y))):
+            for _, pl in rules.placements[YELLOW if q == 0 else RED]:
+                if pl.own & z:
+                    continue
+                expect += (1 if q == 0 else -1) * weights[max(1, bin(pl.own & ~a).count("1"))]
+        assert int(eng.k.evaluate(eng.T_paper, y, r, 0)) == expect

@@ -53,7 +53,7 @@ def test_boards_too_big_for_one_word_use_the_pure_kernel():
 
 def _plain_depth2(engine: Engine, board: Board, player: int) -> dict[int, int]:
     """Depth-2 minimax with the engine's leaf heuristic and nothing else: the paper's robot."""
-    rules, k, T = engine.rules, engine.k, engine.T
+    rules, k, T = engine.rules, engine.k, engine.T_paper
     from c4drake.engine import SCALE
     from c4drake.rules import bitboards
 
