@@ -239,14 +239,14 @@ class Engine:
         n_tt = 1 << (min(tt_bits, 16) if self.pure else tt_bits)
         if self.pure:
             self.tt = self.k.TT([0] * n_tt, [0] * n_tt, [0] * n_tt, [0] * n_tt, [0] * n_tt)
-            self.buf = [0] * ((self.cells + 2) * 2 * C)
+            self.buf = [0] * ((self.cells + 2) * 3 * C)
             self.cnt = [0, 0, 0]
             self.ctrl = [0.0]
         else:
             # np.full touches every page now, so the first timed search pays no page faults
             self.tt = self.k.TT(np.full(n_tt, 0, np.int64), np.full(n_tt, 0, np.int64), np.full(n_tt, 0, np.int8),
                                 np.full(n_tt, 0, np.int16), np.full(n_tt, 0, np.int8))
-            self.buf = np.zeros((self.cells + 2) * 2 * C, np.int64)
+            self.buf = np.zeros((self.cells + 2) * 3 * C, np.int64)
             self.cnt = np.zeros(3, np.int64)
             self.ctrl = np.zeros(1, np.float64)
 

@@ -202,6 +202,24 @@ def negamax(T, tt, cnt, ctrl, buf, mine, theirs, p, hts, n, alpha, beta, depth, 
     ``depth`` the plies left before heuristic leaves. ``cnt`` = [nodes, aborted,
     horizon reached]; ``ctrl`` = [deadline]. On abort returns 0 and sets cnt[1].
     """
+    thr_mine = 0
+    thr_theirs = 0
+    if T.geo[4] == 0 and T.geo[5] == 0:
+        thr_mine = threats(T, p, mine, theirs)
+        thr_theirs = threats(T, 1 - p, theirs, mine)
+    return _negamax(T, tt, cnt, ctrl, buf, mine, theirs, thr_mine, thr_theirs, p, hts, n, alpha, beta, depth,
+                    use_tt)
+
+
+@jit
+def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, thr_mine, thr_theirs, p, hts, n, alpha, beta, depth, use_tt):
+    """:func:`negamax` with both sides' threat cells carried down the tree.
+
+    Only for rule sets of own cells alone ("simple"; otherwise the maps are 0
+    and unused): there a move at b can only end the opponent's threat on b
+    itself, and only adds threats of the mover through b, so each child's maps
+    cost one pass over the placements through b instead of a pass over all.
+    """
     cnt[0] += 1
     if (cnt[0] & CHECK_EVERY) == 0 and now() > ctrl[0]:
         cnt[1] = 1
@@ -219,26 +237,28 @@ def negamax(T, tt, cnt, ctrl, buf, mine, theirs, p, hts, n, alpha, beta, depth, 
         cnt[2] = 1
         return evaluate(T, mine, theirs, p)
     # a move that wins at once is the best there is
-    playable = 0
-    for c in range(C):
-        h = hts[c]
-        if h < R:
-            b = c * (R + 1) + h
-            playable |= 1 << b
-            if wins_own(T, p, mine | (1 << b), theirs, b):
-                return SCALE * (cells - n)
+    playable = (occ + T.geo[6]) & (T.parity[0] | T.parity[1])
+    if simple:
+        if (thr_mine & playable) != 0:
+            return SCALE * (cells - n)
+    else:
+        for c in range(C):
+            h = hts[c]
+            if h < R:
+                b = c * (R + 1) + h
+                if wins_own(T, p, mine | (1 << b), theirs, b):
+                    return SCALE * (cells - n)
 
     allowed = playable
     if simple and depth >= 2:
         # (two plies of look-ahead, so only where plain minimax would see as far)
         # without "other"/"empty" cells a threat can only be removed by filling it
-        their_thr = threats(T, o, theirs, mine)
-        forced = their_thr & playable
+        forced = thr_theirs & playable
         if forced != 0:
             if (forced & (forced - 1)) != 0:
                 return -SCALE * (cells - n - 1)
             allowed = forced
-        allowed = allowed & ~(their_thr >> 1)
+        allowed = allowed & ~(thr_theirs >> 1)
         if allowed == 0:
             return -SCALE * (cells - n - 1)
         lo_b = cells - n - 3
@@ -282,53 +302,79 @@ def negamax(T, tt, cnt, ctrl, buf, mine, theirs, p, hts, n, alpha, beta, depth, 
                     return v
     alpha0 = alpha
 
-    # order the moves: table move, then most new threats, then centre first
-    base = n * 2 * C
+    # the table move first, on its own: it often cuts off before the others are
+    # ordered; then the rest by most new threats, centre first. buf holds
+    # (column, score, the mover's threats through the move) per ply.
+    base = n * 3 * C
     m = 0
-    for i in range(C):
-        c = T.order[i]
-        h = hts[c]
-        if h >= R:
-            continue
-        b = c * (R + 1) + h
-        if (allowed >> b) & 1 == 0:
-            continue
-        if c == tt_move:
-            score = 1 << 20
-        else:
-            score = (popcount(threats_through(T, p, mine | (1 << b), theirs, b)) << 8) - i
-        j = m
-        while j > 0 and buf[base + 2 * (j - 1) + 1] < score:
-            buf[base + 2 * j] = buf[base + 2 * (j - 1)]
-            buf[base + 2 * j + 1] = buf[base + 2 * (j - 1) + 1]
-            j -= 1
-        buf[base + 2 * j] = c
-        buf[base + 2 * j + 1] = score
-        m += 1
-
+    if tt_move >= 0 and hts[tt_move] < R and (allowed >> (tt_move * (R + 1) + hts[tt_move])) & 1 != 0:
+        b = tt_move * (R + 1) + hts[tt_move]
+        buf[base] = tt_move
+        buf[base + 2] = threats_through(T, p, mine | (1 << b), theirs, b) if simple else 0
+        m = 1
+    else:
+        tt_move = -1
     best = -SCALE * (cells + 2)
     best_c = -1
-    for j in range(m):
-        c = buf[base + 2 * j]
-        b = c * (R + 1) + hts[c]
-        nm = mine | (1 << b)
-        if has_other != 0 and wins_other(T, o, theirs, nm, b):
-            v = -SCALE * (cells - n)
-        elif n + 1 >= cells:
-            v = 0
-        else:
-            hts[c] += 1
-            v = -negamax(T, tt, cnt, ctrl, buf, theirs, nm, o, hts, n + 1, -beta, -alpha, depth - 1, use_tt)
-            hts[c] -= 1
-            if cnt[1] != 0:
-                return 0
-        if v > best:
-            best = v
-            best_c = c
-            if v > alpha:
-                alpha = v
-                if alpha >= beta:
-                    break
+    j = 0
+    ordered = tt_move < 0
+    while True:
+        if ordered:
+            first = m
+            for i in range(C):
+                c = T.order[i]
+                h = hts[c]
+                if h >= R or c == tt_move:
+                    continue
+                b = c * (R + 1) + h
+                if (allowed >> b) & 1 == 0:
+                    continue
+                through = threats_through(T, p, mine | (1 << b), theirs, b)
+                score = (popcount(through) << 8) - i
+                k = m
+                while k > first and buf[base + 3 * (k - 1) + 1] < score:
+                    buf[base + 3 * k] = buf[base + 3 * (k - 1)]
+                    buf[base + 3 * k + 1] = buf[base + 3 * (k - 1) + 1]
+                    buf[base + 3 * k + 2] = buf[base + 3 * (k - 1) + 2]
+                    k -= 1
+                buf[base + 3 * k] = c
+                buf[base + 3 * k + 1] = score
+                buf[base + 3 * k + 2] = through
+                m += 1
+        cut = False
+        while j < m:
+            c = buf[base + 3 * j]
+            through = buf[base + 3 * j + 2]
+            j += 1
+            bit = 1 << (c * (R + 1) + hts[c])
+            nm = mine | bit
+            if has_other != 0 and wins_other(T, o, theirs, nm, c * (R + 1) + hts[c]):
+                v = -SCALE * (cells - n)
+            elif n + 1 >= cells:
+                v = 0
+            else:
+                nt_mine = 0
+                nt_theirs = 0
+                if simple:
+                    nt_mine = (thr_mine & ~bit) | through
+                    nt_theirs = thr_theirs & ~bit
+                hts[c] += 1
+                v = -_negamax(T, tt, cnt, ctrl, buf, theirs, nm, nt_theirs, nt_mine, o, hts, n + 1, -beta, -alpha,
+                              depth - 1, use_tt)
+                hts[c] -= 1
+                if cnt[1] != 0:
+                    return 0
+            if v > best:
+                best = v
+                best_c = c
+                if v > alpha:
+                    alpha = v
+                    if alpha >= beta:
+                        cut = True
+                        break
+        if cut or ordered:
+            break
+        ordered = True
 
     if use_tt:
         if best <= alpha0:
