@@ -154,15 +154,16 @@ def time_limits() -> None:
                   f" mean {statistics.mean(ratios):.3f}")
 
 
-def play_match(args: tuple[str | int, str, int, int, float, int]) -> tuple[int, int, int, float, float, int]:
+def play_match(args: tuple[str | int, str, int, int, float, int]
+               ) -> tuple[int, int, int, float, float, int, list[str]]:
     """Games of ``level`` against ``opponent`` ('paper' or 'random'): (wins, losses, draws,
-    mean seconds per move, max wall/limit, moves)."""
+    mean seconds per move, max wall/limit, moves, the lost games as "colour: moves")."""
     level, opponent, games, seed, limit, first = args
     rules = standard()
     engine = Engine(rules)
     rng = random.Random(seed)
     w = l_ = d = 0
-    secs, worst = [], 0.0
+    secs, worst, lost = [], 0.0, []
     for g in range(games):
         robot = YELLOW if (first + g) % 2 == 0 else RED
         board, player, result = rules.new_board(), YELLOW, None
@@ -188,7 +189,8 @@ def play_match(args: tuple[str | int, str, int, int, float, int]) -> tuple[int, 
             w += 1
         else:
             l_ += 1
-    return w, l_, d, statistics.mean(secs) if secs else 0.0, worst, len(secs)
+            lost.append(f"{'yellow' if robot == YELLOW else 'red'}: {''.join(str(c) for _, c in board.history)}")
+    return w, l_, d, statistics.mean(secs) if secs else 0.0, worst, len(secs), lost
 
 
 def match(levels: list[str | int], opponents: list[str], games: int, limit: float, random_limit: float,
@@ -218,6 +220,10 @@ def match(levels: list[str | int], opponents: list[str], games: int, limit: floa
             spm.append(sum(r[3] * r[5] for r in rs) / max(moves, 1))
             worst = max([worst] + [r[4] for r in rs])
         print(row + f"   {max(spm):6.3f}  {worst:.3f}")
+    for level in levels:
+        for opp in opponents:
+            for game in (g for r in results[(level, opp)] for g in r[6]):
+                print(f"  lost: {level} vs {opp} as {game}")
     print(f"  ({time.perf_counter() - t0:.0f} s wall)")
 
 

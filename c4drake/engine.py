@@ -159,12 +159,14 @@ class Engine:
     """Negamax with alpha-beta, iterative deepening, a transposition table and
     exact solving, compiled from one rule set."""
 
-    def __init__(self, rules: RuleSet, tt_bits: int = 20, pure: bool = False,
+    def __init__(self, rules: RuleSet, tt_bits: int = 21, pure: bool = False,
                  weights: tuple[int, ...] = WEIGHTS) -> None:
         """``pure`` forces the uncompiled kernel (tests compare the two back ends);
         ``weights`` replaces the evaluation weights (benches tune them)."""
+        if len(weights) != len(WEIGHTS):
+            raise EngineError(f"weights needs {len(WEIGHTS)} numbers (see WEIGHTS), got {len(weights)}")
         self.rules = rules
-        self.weights = tuple(weights)
+        self.weights = tuple(int(w) for w in weights)
         self.rows, self.columns = rules.rows, rules.columns
         R, C = self.rows, self.columns
         self.bits = C * (R + 1)
@@ -238,23 +240,22 @@ class Engine:
             for w in (self.weights, PAPER_WEIGHTS))
         n_tt = 1 << (min(tt_bits, 16) if self.pure else tt_bits)
         if self.pure:
-            self.tt = self.k.TT([0] * n_tt, [0] * n_tt, [0] * n_tt, [0] * n_tt, [0] * n_tt)
+            self.tt = self.k.TT([0] * (2 * n_tt))
             self.buf = [0] * ((self.cells + 2) * 3 * C)
             self.cnt = [0, 0, 0]
             self.ctrl = [0.0]
         else:
             # np.full touches every page now, so the first timed search pays no page faults
-            self.tt = self.k.TT(np.full(n_tt, 0, np.int64), np.full(n_tt, 0, np.int64), np.full(n_tt, 0, np.int8),
-                                np.full(n_tt, 0, np.int16), np.full(n_tt, 0, np.int8))
+            self.tt = self.k.TT(np.full(2 * n_tt, 0, np.int64))
             self.buf = np.zeros((self.cells + 2) * 3 * C, np.int64)
             self.cnt = np.zeros(3, np.int64)
             self.ctrl = np.zeros(1, np.float64)
 
     def clear(self) -> None:
         """Forget the transposition table (benches use it for cold timings)."""
-        for a in (self.tt.key, self.tt.val, self.tt.flag, self.tt.depth, self.tt.move):
-            for i in range(len(a)) if self.pure else [slice(None)]:
-                a[i] = 0
+        slots = self.tt.slots
+        for i in range(len(slots)) if self.pure else [slice(None)]:
+            slots[i] = 0
 
     # -- position handling --------------------------------------------------
     def _position(self, board: Board, player: int) -> _Position:

@@ -54,8 +54,11 @@ CHECK_EVERY = 1023  # nodes between clock reads (mask)
 #   geo: [rows, columns, B (bits), cells, has_other, has_empty, bottom_all]
 #   order: columns, centre first
 Tables = namedtuple("Tables", "own oth emp pl_lo size weight parity own_ptr own_idx oth_ptr oth_idx geo order")
-# Transposition table arrays.
-TT = namedtuple("TT", "key val flag depth move")
+# Transposition table: one int64 array, two words per entry, [key, packed] with
+# packed = (value + VAL_OFFSET) << 21 | depth << 10 | (move + 1) << 2 | flag, so a
+# probe touches one cache line (five separate arrays cost five misses a node).
+TT = namedtuple("TT", "slots")
+VAL_OFFSET = 1 << 31
 
 if PURE:
     def now():
@@ -283,13 +286,14 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, thr_mine, thr_theirs, p, hts, 
     idx = 0
     if use_tt:
         key = ((mine + occ + T.geo[6]) << 1) | p
-        idx = tt_index(key, len(tt.key) - 1)
-        if tt.key[idx] == key:
-            tt_move = tt.move[idx]
-            d = tt.depth[idx]
+        idx = 2 * tt_index(key, (len(tt.slots) >> 1) - 1)
+        if tt.slots[idx] == key:
+            packed = tt.slots[idx + 1]
+            tt_move = ((packed >> 2) & 255) - 1
+            d = (packed >> 10) & 2047
             if d >= depth:
-                v = tt.val[idx]
-                f = tt.flag[idx]
+                v = (packed >> 21) - VAL_OFFSET
+                f = packed & 3
                 if d < EXACT_DEPTH and -SCALE < v < SCALE:
                     cnt[2] = 1
                 if f == EXACT:
@@ -383,11 +387,8 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, thr_mine, thr_theirs, p, hts, 
             f = LOWER
         else:
             f = EXACT
-        tt.key[idx] = key
-        tt.val[idx] = best
-        tt.flag[idx] = f
-        tt.depth[idx] = depth
-        tt.move[idx] = best_c
+        tt.slots[idx] = key
+        tt.slots[idx + 1] = ((best + VAL_OFFSET) << 21) | (min(depth, 2047) << 10) | ((best_c + 1) << 2) | f
     return best
 
 

@@ -84,6 +84,8 @@ def test_errors(engine):
         engine.choose(Board(5, 4), YELLOW)
     with pytest.raises(EngineError, match="time limit"):
         engine.solve(Board(), YELLOW, 0)
+    with pytest.raises(EngineError, match="weights needs 9 numbers"):
+        Engine(standard(), weights=(0, 200, 20, 2, 0))
 
 
 def test_unsolved_search_still_names_a_move(engine):
