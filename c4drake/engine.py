@@ -50,16 +50,14 @@ EXACT_DEPTH = _jit_kernel.EXACT_DEPTH
 INF = SCALE * 1000
 LEVELS: tuple[str | int, ...] = ("paper", 1, 2, 3, 4, 5, "perfect")
 # evaluation weights (search_kernel.Tables.weight): an open placement missing 1-4 cells,
-# then a threat cell on / off its owner's row parity, above an opponent's threat, playable now,
-# and a placement missing two cells both on its owner's parity (in place of the 20).
+# then a threat cell on / off its owner's row parity, above an opponent's threat, playable now.
 # Chosen by depth-8 matches against `paper`, 600 games each, losses of 600: plain counts
 # (200, 20, 2) 103; parity 600/150 41; 400/100 with threats above the opponent's at 100: 31;
-# the playable-threat bonus 1000: 22 (500: 27, 3000: 27); and on 1,200 more games, the
-# two-on-parity weight 40: 27 losses where 20 (no split) lost 67 (30: 51, 55: 37)
-WEIGHTS = (0, 200, 20, 2, 0, 400, 100, 100, 1000, 40)
+# and the playable-threat bonus 1000: 22 (500: 27, 3000: 27)
+WEIGHTS = (0, 200, 20, 2, 0, 400, 100, 100, 1000)
 # the `paper` level's evaluation stays the plain count of open placements, so
 # improving the robot's own evaluation never makes the baseline it is measured against stronger
-PAPER_WEIGHTS = (0, 200, 20, 2, 0, 0, 0, 0, 0, 0)
+PAPER_WEIGHTS = (0, 200, 20, 2, 0, 0, 0, 0, 0)
 MAX_JIT_BITS = 62  # keys stay below 2**63 in numba's int64
 
 # level -> (fixed depth or None for "until the time runs out", noise sigma, chance of a random move)

@@ -47,8 +47,7 @@ CHECK_EVERY = 1023  # nodes between clock reads (mask)
 #   size: own + other cell count per placement
 #   weight: evaluation weights: [0..4] a live placement missing that many cells (2+),
 #           then a threat cell on the owner's row parity, one off it, a threat
-#           right above another, "the side to move can win now", and [9] a placement
-#           missing two cells that are both on its owner's parity (0: use [2])
+#           right above another, and "the side to move can win now"
 #   parity: per player, the cells of the rows alternating play leaves to it
 #   own_ptr/own_idx: CSR, key p*B + bit -> placements of p with an own cell there
 #   oth_ptr/oth_idx: same for "other" cells
@@ -159,12 +158,7 @@ def evaluate(T, mine, theirs, p):
                     thr |= need
                     continue
                 missing = 1
-            if missing == 2 and W[9] != 0:
-                if ((o & ~a) & ~T.parity[q]) == 0:  # both cells on rows this side keeps
-                    acc += W[9]
-                else:
-                    acc += W[2]
-            elif missing < 5:
+            if missing < 5:
                 acc += W[missing]
         if side == 0:
             thr0 = thr

@@ -84,7 +84,7 @@ def test_errors(engine):
         engine.choose(Board(5, 4), YELLOW)
     with pytest.raises(EngineError, match="time limit"):
         engine.solve(Board(), YELLOW, 0)
-    with pytest.raises(EngineError, match="weights needs 10 numbers"):
+    with pytest.raises(EngineError, match="weights needs 9 numbers"):
         Engine(standard(), weights=(0, 200, 20, 2, 0))
 
 
@@ -172,7 +172,7 @@ def _chips(rows: int, cells: list[tuple[int, int]]) -> int:
 @pytest.mark.parametrize("row,good", [(2, True), (1, False)])
 def test_threat_counts_by_the_row_parity_alternating_play_leaves_its_owner(row, good):
     """Yellow (first to move) keeps the odd rows counted from 1; red the even ones."""
-    weights = (0, 0, 0, 0, 0, 400, 100, 7, 0, 0)  # threat terms only
+    weights = (0, 0, 0, 0, 0, 400, 100, 7, 0)  # threat terms only
     eng = Engine(standard(), weights=weights)
     three = _chips(6, [(row, 0), (row, 1), (row, 2)])  # threat at (row, 3), not playable
     yellow_value = 400 if good else 100
@@ -183,7 +183,7 @@ def test_threat_counts_by_the_row_parity_alternating_play_leaves_its_owner(row, 
 
 
 def test_threat_above_an_opponent_threat_and_a_playable_threat():
-    weights = (0, 0, 0, 0, 0, 400, 100, 7, 1000, 0)
+    weights = (0, 0, 0, 0, 0, 400, 100, 7, 1000)
     eng = Engine(standard(), weights=weights)
     yellow = _chips(6, [(2, 0), (2, 1), (2, 2)])  # threat at (2, 3)
     red = _chips(6, [(1, 4), (1, 5), (1, 6)])  # threat at (1, 3), right below yellow's
@@ -215,15 +215,3 @@ def test_paper_level_evaluation_is_the_plain_count_of_open_placements():
                     continue
                 expect += (1 if q == 0 else -1) * weights[max(1, bin(pl.own & ~a).count("1"))]
         assert int(eng.k.evaluate(eng.T_paper, y, r, 0)) == expect
-
-
-def test_two_missing_cells_on_the_owners_parity_count_apart():
-    weights = (0, 0, 5, 0, 0, 0, 0, 0, 0, 11)  # only placements missing two cells
-    eng = Engine(standard(), weights=weights)
-    # two chips at the left of row 0: only the row placement on columns 0-3 misses
-    # just two cells, (0, 2) and (0, 3); row 0 is the first player's parity
-    row = _chips(6, [(0, 0), (0, 1)])
-    assert int(eng.k.evaluate(eng.T, row, 0, 0)) == 11  # yellow's chips
-    assert int(eng.k.evaluate(eng.T, row, 0, 1)) == 5  # red's: off its parity
-    plain = Engine(standard(), weights=(0, 0, 5, 0, 0, 0, 0, 0, 0, 0))
-    assert int(plain.k.evaluate(plain.T, row, 0, 0)) == 5
