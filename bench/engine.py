@@ -220,7 +220,7 @@ def match(levels: list[str | int], opponents: list[str], games: int, limit: floa
             spm.append(sum(r[3] * r[5] for r in rs) / max(moves, 1))
             worst = max([worst] + [r[4] for r in rs])
         print(row + f"   {max(spm):6.3f}  {worst:.3f}")
-    for level in levels:
+    for level in (x for x in levels if x in (5, "perfect")):  # the levels meant never to lose
         for opp in opponents:
             for game in (g for r in results[(level, opp)] for g in r[6]):
                 print(f"  lost: {level} vs {opp} as {game}")
