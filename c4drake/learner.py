@@ -340,9 +340,9 @@ class ConditionLearner:
             yellow_fill += 1
         return yellow_fill + red_fill > room
 
-    def _frame(self, assign: dict[Cell, int], keep_clear: list[Cell]) -> tuple[int, int, int, int] | None:
-        """(yellow chips, red chips, supports needed, cells fillers can reach) of a request,
-        or None when no layout can hold it."""
+    def _tops(self, assign: dict[Cell, int]) -> list[int] | None:
+        """Row of the highest chip asked for in each column (-1: none), or None when a
+        cell is off the board: what both the count check and the layout start from."""
         rows, cols = self.rows, self.columns
         if any(not (0 <= r < rows and 0 <= c < cols) for r, c in assign):
             return None
@@ -350,6 +350,15 @@ class ConditionLearner:
         for (r, c), v in assign.items():
             if v and r > tops[c]:
                 tops[c] = r
+        return tops
+
+    def _frame(self, assign: dict[Cell, int], keep_clear: list[Cell]) -> tuple[int, int, int, int] | None:
+        """(yellow chips, red chips, supports needed, cells fillers can reach) of a request,
+        or None when no layout can hold it."""
+        rows, cols = self.rows, self.columns
+        tops = self._tops(assign)
+        if tops is None:
+            return None
         supports = 0
         for c in range(cols):
             for r in range(tops[c]):
@@ -375,13 +384,9 @@ class ConditionLearner:
         blocks and lines of their colour; None when no legal position comes out.
         Plain lists, not numpy: these boards are tiny and there are thousands of them."""
         rows, cols = self.rows, self.columns
-        for r, c in assign:
-            if not (0 <= r < rows and 0 <= c < cols):
-                return None
-        tops = [-1] * cols
-        for (r, c), v in assign.items():
-            if v and r > tops[c]:
-                tops[c] = r
+        tops = self._tops(assign)
+        if tops is None:
+            return None
         k = 0
         stacks: list[list[int]] = []
         for c in range(cols):
