@@ -47,7 +47,7 @@ CHECK_EVERY = 1023  # nodes between clock reads (mask)
 #   size: own + other cell count per placement
 #   weight: evaluation weights: [0..4] a live placement missing that many cells (2+),
 #           then a threat cell on the owner's row parity, one off it, a threat
-#           right above another, and "the side to move can win now"
+#           above one of the opponent's in its column, and "the side to move can win now"
 #   parity: per player, the cells of the rows alternating play leaves to it
 #   own_ptr/own_idx: CSR, key p*B + bit -> placements of p with an own cell there
 #   oth_ptr/oth_idx: same for "other" cells
@@ -130,9 +130,9 @@ def evaluate(T, mine, theirs, p):
     cell however many placements share it. Threats are what decides a filled-up
     board (zugzwang): with alternating play the first player ends up with the
     cells of odd rows counted from 1, the second with the even ones, so a threat
-    on its own parity is worth far more. Two threats one above the other win
-    outright once the lower one is reached, and one the side to move can
-    complete now is a win next ply.
+    on its own parity is worth far more. A threat above one of the opponent's
+    in the same column mostly never comes into play (the lower one is reached
+    first), and one the side to move can complete now is a win next ply.
     """
     occ = mine | theirs
     W = T.weight
@@ -166,8 +166,8 @@ def evaluate(T, mine, theirs, p):
         else:
             thr1 = thr
             s -= acc
-    playable = (occ + T.geo[6]) & ~occ
     cells_mask = T.parity[0] | T.parity[1]
+    playable = (occ + T.geo[6]) & cells_mask  # the lowest empty cell of each column
     for side in range(2):
         q = p if side == 0 else 1 - p
         thr = thr0 if side == 0 else thr1
