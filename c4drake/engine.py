@@ -233,11 +233,11 @@ class Engine:
         # alternating play gives the first player the odd rows counted from 1 (r = 0, 2, ...)
         parity = [sum(1 << (c * (R + 1) + r) for c in range(C) for r in range(R) if r % 2 == q) for q in (0, 1)]
         arr = self._int_array
-        self.T, self.T_paper = (
-            self.k.Tables(arr(own or [0]), arr(oth or [0]), arr(emp or [0]), arr(lo), arr(size or [0]),
-                          arr(w), arr(parity), arr(own_ptr), arr(own_idx), arr(oth_ptr), arr(oth_idx),
-                          arr([R, C, B, self.cells, has_other, has_empty, bottom]), arr(self.order))
-            for w in (self.weights, PAPER_WEIGHTS))
+        self.T = self.k.Tables(arr(own or [0]), arr(oth or [0]), arr(emp or [0]), arr(lo), arr(size or [0]),
+                               arr(self.weights), arr(parity), arr(own_ptr), arr(own_idx), arr(oth_ptr),
+                               arr(oth_idx), arr([R, C, B, self.cells, has_other, has_empty, bottom]),
+                               arr(self.order))
+        self.T_paper = self.T._replace(weight=arr(PAPER_WEIGHTS))  # the same rule tables, paper's weights
         n_tt = 1 << (min(tt_bits, 16) if self.pure else tt_bits)
         if self.pure:
             self.tt = self.k.TT([0] * (2 * n_tt))
