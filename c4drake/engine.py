@@ -19,7 +19,10 @@ Levels (``Engine.choose(level=...)``):
   child is not beaten the same way twice; 5 is perfect's search with less of
   the limit for the win/draw/loss solve (40% rather than 50%) and for the
   check that its move does not lose (30% rather than 60% of the rest).
-* ``"perfect"`` -- a win/draw/loss solve on half the limit (a proven win or
+* ``"perfect"`` -- in the classic game's opening, the move of a solved book
+  (:mod:`c4drake.opening_book`: every position after two and three chips,
+  then the book's own lines), because there one proof takes minutes. Else
+  a win/draw/loss solve on half the limit (a proven win or
   draw is kept, and the rest of the limit finds the fastest win); in a lost
   position the deepest iterative-deepening search in the limit picks the move.
   Where the solve does not finish (and from the start with over 34 empty
@@ -40,6 +43,7 @@ import importlib.util
 import random
 import time
 from dataclasses import asdict, dataclass, field
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -47,7 +51,8 @@ import numpy as np
 
 from . import search_kernel as _jit_kernel
 from .board import RED, YELLOW, Board, BoardError, other
-from .rules import RuleSet, bitboards
+from .opening_book import OpeningBook, default_book
+from .rules import RuleSet, bitboards, standard
 
 SCALE = _jit_kernel.SCALE
 EXACT_DEPTH = _jit_kernel.EXACT_DEPTH
@@ -183,6 +188,8 @@ class Engine:
         centre = (C - 1) / 2
         self.order = sorted(range(C), key=lambda c: (abs(c - centre), c))
         self._compile(tt_bits)
+        # the classic game's first moves come from a solved book at level perfect
+        self.book: OpeningBook | None = default_book() if is_classic(rules) else None
         self._warm_up()
 
     def _warm_up(self) -> None:
@@ -484,6 +491,12 @@ class Engine:
             if self._move_value(pos, c, 1, -INF, INF) == SCALE * (self.cells - pos.n):
                 return Choice(c, 1, True, 1, int(self.cnt[0]) + i + 1, time.perf_counter() - t0, [c], None, 1,
                               SCALE * (self.cells - pos.n))
+        if level == "perfect" and self.book is not None:
+            entry = self.book.lookup_bits(pos.mine, pos.mine | pos.theirs)
+            if entry is not None and entry[1] in pos.legal:
+                value, col = entry
+                return Choice(col, value, True, self.cells - pos.n, 0, time.perf_counter() - t0, [col], None,
+                              self.cells - pos.n if value == 0 else None, 0)
         if self.cells - pos.n > 34:
             return self._guarded(pos, t0, deepen_share)
         self._resume(t0 + solve_share * (deadline - t0))
@@ -580,6 +593,15 @@ class Engine:
         value, plies = self._exact_from_score(v, pos.n) if exact else (None, None)
         return Analysis(value, plies, exact, [col], d, nodes + int(self.cnt[0]), round(time.perf_counter() - t0, 4))
 
+    def deepening_move(self, board: Board, player: int, depth: int) -> int:
+        """The move of an iterative deepening to ``depth`` from an empty table: the
+        same board always gets the same move (the opening book uses it in lost positions)."""
+        pos = self._position(board, player)
+        self.clear()
+        self._start(3600.0)
+        found = self._deepen(pos, depth)
+        return found[0] if found is not None else pos.legal[0]
+
     # -- explanations ---------------------------------------------------------
     def reason(self, board: Board, player: int, column: int) -> str | None:
         """A short sentence, in the taught conditions' names, when ``column`` wins,
@@ -612,6 +634,29 @@ class Engine:
         if made:
             return f"this sets up a win by {next(iter(made.values()))}"
         return None
+
+
+def _minimal_placements(rules: RuleSet, player: int) -> frozenset[tuple[int, int, int]]:
+    """The placements that decide a win: one that holds whenever another does adds nothing."""
+    pls = {(pl.own, pl.other, pl.empty) for _, pl in rules.placements[player]}
+
+    def implied_by(a: tuple[int, int, int], b: tuple[int, int, int]) -> bool:
+        return all(x & y == x for x, y in zip(a, b))  # b's cells include a's: b holding makes a hold
+
+    return frozenset(a for a in pls if not any(b != a and implied_by(b, a) for b in pls))
+
+
+def is_classic(rules: RuleSet) -> bool:
+    """Whether ``rules`` mean the classic game (same wins, however the conditions are written)."""
+    if (rules.rows, rules.columns) != (6, 7):
+        return False
+    classic = _classic_placements()
+    return all(_minimal_placements(rules, p) == classic for p in (YELLOW, RED))
+
+
+@lru_cache(maxsize=1)
+def _classic_placements() -> frozenset[tuple[int, int, int]]:
+    return _minimal_placements(standard(), YELLOW)
 
 
 def _one_away(own: int, oth: int, emp: int, mine: int, theirs: int) -> int:

@@ -21,6 +21,14 @@ def engine() -> Engine:
     return Engine(standard())
 
 
+@pytest.fixture(scope="module")
+def unbooked() -> Engine:
+    """The classic game without the opening book, so perfect's own search is what is tested."""
+    eng = Engine(standard())
+    eng.book = None
+    return eng
+
+
 @pytest.mark.parametrize("name", VARIANTS)
 def test_every_level_plays_a_legal_move(name):
     rules = variant(name)
@@ -76,30 +84,23 @@ def _refuted(engine: Engine, board: Board, player: int, column: int) -> bool:
     return lost
 
 
-def _deepening_pick(engine: Engine, board: Board, player: int, depth: int) -> int:
-    pos = _Position(engine, board, player)
-    engine.clear()
-    engine._start(3600.0)
-    return engine._deepen(pos, depth)[0]
-
-
-def test_perfect_drops_a_move_it_refutes(engine):
+def test_perfect_drops_a_move_it_refutes(unbooked):
     """Five chips: too early to solve, so perfect deepens and then checks its move."""
     board = Board.from_moves("34443")
     # the premise: deep searches prefer 4, and 4 loses (red's refutation takes well under a second)
-    assert all(_deepening_pick(engine, board, RED, d) == 4 for d in (15, 16, 17))
-    assert _refuted(engine, board, RED, 4)
-    engine.clear()
-    assert engine.choose(board, RED, level="perfect", time_limit=4.0).column != 4
+    assert all(unbooked.deepening_move(board, RED, d) == 4 for d in (15, 16, 17))
+    assert _refuted(unbooked, board, RED, 4)
+    unbooked.clear()
+    assert unbooked.choose(board, RED, level="perfect", time_limit=4.0).column != 4
 
 
-def test_perfect_still_blocks_when_the_block_only_delays_the_loss(engine):
+def test_perfect_still_blocks_when_the_block_only_delays_the_loss(unbooked):
     """Red must block yellow's column, and yellow wins anyway: the refuted block is
     still the move, because every other one loses at once."""
     board = Board.from_moves("3444343")
-    assert _refuted(engine, board, RED, 3)
-    engine.clear()
-    choice = engine.choose(board, RED, level="perfect", time_limit=4.0)
+    assert _refuted(unbooked, board, RED, 3)
+    unbooked.clear()
+    choice = unbooked.choose(board, RED, level="perfect", time_limit=4.0)
     assert choice.column == 3 and choice.value in (-1, None)
 
 
