@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from c4drake.search_kernel import jit
+from c4drake.search_kernel import jit, popcount
 
 W, H = 7, 6
 CELLS = W * H
@@ -46,15 +46,6 @@ def _winning_cells(pos, mask):
         r |= p & (pos << s)
         r |= p & (pos >> (3 * s))
     return r & (BOARD ^ mask)
-
-
-@jit
-def _popcount(x):
-    n = 0
-    while x:
-        x &= x - 1
-        n += 1
-    return n
 
 
 @jit
@@ -102,7 +93,7 @@ def _negamax(cur, mask, n, alpha, beta, keys, vals, order, buf, cnt):
         c = order[i]
         mv = possible & (((1 << H) - 1) << (c * (H + 1)))
         if mv:
-            sc = _popcount(_winning_cells(cur | mv, mask))
+            sc = popcount(_winning_cells(cur | mv, mask))
             j = k
             while j > 0 and buf[n, j - 1, 1] < sc:
                 buf[n, j, 0] = buf[n, j - 1, 0]
@@ -187,7 +178,7 @@ class ClassicSolver:
         if self.won_by_last(cur, mask) or n >= CELLS:
             raise ValueError(f"{moves!r}: the game is over")
         legal = [c for c in ORDER if not mask & (1 << (c * (H + 1) + H - 1))]
-        legal.sort(key=lambda c: -_popcount(_winning_cells(cur | (mask + (1 << (c * (H + 1)))) & ~mask, mask)))
+        legal.sort(key=lambda c: -popcount(_winning_cells(cur | (mask + (1 << (c * (H + 1)))) & ~mask, mask)))
         value = self.wdl(cur, mask, n)
         if value < 0:
             return value, legal[0]
