@@ -55,11 +55,8 @@ def mirror(bits: int) -> int:
 
 
 def position(moves: str) -> tuple[int, int]:
-    """``(cur, mask)`` after column digits from the empty board (legal moves assumed)."""
-    cur = mask = 0
-    for ch in moves:
-        cur ^= mask
-        mask |= mask + (1 << (int(ch) * (H + 1)))
+    """``(cur, mask)`` after column digits from the empty board."""
+    cur, mask, _ = ClassicSolver.position(moves)
     return cur, mask
 
 
