@@ -24,13 +24,14 @@ from __future__ import annotations
 
 import numpy as np
 
-from c4drake.search_kernel import jit, popcount
+from c4drake.search_kernel import jit, now, popcount
 
 W, H = 7, 6
 CELLS = W * H
 BOTTOM = sum(1 << (c * (H + 1)) for c in range(W))
 BOARD = BOTTOM * ((1 << H) - 1)
 ORDER = (3, 2, 4, 1, 5, 0, 6)  # centre first
+CHECK_EVERY = 4095  # nodes between clock reads (mask)
 TT_SIZE = 67108859  # a prime (keys differ mostly in high bits, a prime spreads them); 600 MB
 
 
@@ -49,9 +50,17 @@ def _winning_cells(pos, mask):
 
 
 @jit
-def _negamax(cur, mask, n, alpha, beta, keys, vals, order, buf, cnt):
-    """Pons' negamax: the side to move cannot win at once (the caller checked)."""
+def _negamax(cur, mask, n, alpha, beta, keys, vals, order, buf, cnt, until):
+    """Pons' negamax: the side to move cannot win at once (the caller checked).
+
+    ``cnt`` = [nodes, aborted]; past the clock time ``until[0]`` every call
+    returns 0 at once and nothing more is stored, so the table stays true."""
     cnt[0] += 1
+    if cnt[1]:
+        return 0
+    if (cnt[0] & CHECK_EVERY) == 0 and now() > until[0]:
+        cnt[1] = 1
+        return 0
     possible = (mask + BOTTOM) & BOARD
     opp_win = _winning_cells(cur ^ mask, mask)
     forced = possible & opp_win
@@ -104,7 +113,9 @@ def _negamax(cur, mask, n, alpha, beta, keys, vals, order, buf, cnt):
             k += 1
     for i in range(k):
         mv = buf[n, i, 0]
-        score = -_negamax(cur ^ mask, mask | mv, n + 1, -beta, -alpha, keys, vals, order, buf, cnt)
+        score = -_negamax(cur ^ mask, mask | mv, n + 1, -beta, -alpha, keys, vals, order, buf, cnt, until)
+        if cnt[1]:
+            return 0
         if score >= beta:
             keys[slot] = key
             vals[slot] = score + 64
@@ -126,7 +137,12 @@ class ClassicSolver:
         self.vals = np.zeros(tt_size, dtype=np.int8)
         self.order = np.array(ORDER, dtype=np.int64)
         self.buf = np.zeros((CELLS + 1, W, 2), dtype=np.int64)
-        self.cnt = np.zeros(1, dtype=np.int64)
+        self.cnt = np.zeros(2, dtype=np.int64)  # nodes, aborted
+        self.until = np.full(1, np.inf)
+
+    def clear(self) -> None:
+        """Forget the table."""
+        self.keys[:] = -1
 
     @staticmethod
     def position(moves: str) -> tuple[int, int, int]:
@@ -150,38 +166,61 @@ class ClassicSolver:
                 return True
         return False
 
-    def _null(self, cur: int, mask: int, n: int, lo: int) -> bool:
-        """Is the score above ``lo``?"""
-        return _negamax(cur, mask, n, lo, lo + 1, self.keys, self.vals, self.order, self.buf, self.cnt) > lo
+    def _null(self, cur: int, mask: int, n: int, lo: int) -> bool | None:
+        """Is the score above ``lo``? None once the clock ran out."""
+        r = _negamax(cur, mask, n, lo, lo + 1, self.keys, self.vals, self.order, self.buf, self.cnt, self.until)
+        return None if self.cnt[1] else r > lo
 
-    def wdl(self, cur: int, mask: int, n: int) -> int:
-        """1, 0 or -1 for the side to move; the position must not be over."""
+    def wdl(self, cur: int, mask: int, n: int) -> int | None:
+        """1, 0 or -1 for the side to move (the game must not be over); None on timeout."""
         if _winning_cells(cur, mask) & (mask + BOTTOM) & BOARD:
             return 1
         if n >= CELLS:
             return 0
-        if self._null(cur, mask, n, 0):
-            return 1
-        return 0 if self._null(cur, mask, n, -1) else -1
+        above_draw = self._null(cur, mask, n, 0)
+        if above_draw is None or above_draw:
+            return None if above_draw is None else 1
+        above_loss = self._null(cur, mask, n, -1)
+        return None if above_loss is None else (0 if above_loss else -1)
 
-    def after(self, cur: int, mask: int, n: int, column: int) -> tuple[int, int, int]:
+    @staticmethod
+    def after(cur: int, mask: int, n: int, column: int) -> tuple[int, int, int]:
         return cur ^ mask, mask | (mask + (1 << (column * (H + 1)))), n + 1
 
-    def best(self, moves: str) -> tuple[int, int]:
-        """(value, a column that keeps it) for the side to move after ``moves``.
+    def move_loses(self, cur: int, mask: int, n: int, column: int, until: float = np.inf) -> bool | None:
+        """Does playing ``column`` lose against best play? None if the clock time ``until`` came first."""
+        c2, m2, n2 = self.after(cur, mask, n, column)
+        if self.won_by_last(c2, m2) or n2 >= CELLS:
+            return False
+        if _winning_cells(c2, m2) & (m2 + BOTTOM) & BOARD:
+            return True  # the opponent wins at once
+        self.until[0] = until
+        self.cnt[1] = 0
+        return self._null(c2, m2, n2, 0)  # is the opponent's score above a draw?
 
-        The position's value comes first (its proof orders the moves by threat
-        and fills the table); then each column, in the search's order (threats made, then centre first), needs
-        one null-window test, mostly answered from the table, to show it keeps
-        that value. A loss names the first legal column."""
+    def best(self, moves: str, until: float = np.inf) -> tuple[int, int] | None:
+        """:meth:`best_position` after 0-based column digits from the empty board."""
         cur, mask, n = self.position(moves)
         if self.won_by_last(cur, mask) or n >= CELLS:
             raise ValueError(f"{moves!r}: the game is over")
+        return self.best_position(cur, mask, n, until)
+
+    def best_position(self, cur: int, mask: int, n: int, until: float = np.inf) -> tuple[int, int] | None:
+        """(value, a column that keeps it) for the side to move, or None if the
+        ``time.perf_counter()`` time ``until`` came first.
+
+        The position's value comes first (its proof orders the moves by threat
+        and fills the table); then each column, in the search's order (threats
+        made, then centre first), needs one null-window test, mostly answered
+        from the table, to show it keeps that value. A loss names the first
+        column in that order."""
+        self.until[0] = until
+        self.cnt[1] = 0
         legal = [c for c in ORDER if not mask & (1 << (c * (H + 1) + H - 1))]
         legal.sort(key=lambda c: -popcount(_winning_cells(cur | (mask + (1 << (c * (H + 1)))) & ~mask, mask)))
         value = self.wdl(cur, mask, n)
-        if value < 0:
-            return value, legal[0]
+        if value is None or value < 0:
+            return None if value is None else (value, legal[0])
         for c in legal:
             c2, m2, n2 = self.after(cur, mask, n, c)
             if self.won_by_last(c2, m2):
@@ -191,7 +230,10 @@ class ClassicSolver:
             elif _winning_cells(c2, m2) & (m2 + BOTTOM) & BOARD:
                 kept = False  # the opponent wins at once
             else:
-                kept = not self._null(c2, m2, n2, -value)  # the opponent's score is below -value + 1
+                above = self._null(c2, m2, n2, -value)  # is the opponent's score above -value?
+                if above is None:
+                    return None
+                kept = not above
             if kept:
                 return value, c
-        raise AssertionError(f"{moves!r}: no column keeps the value {value}")  # the proofs disagree
+        raise AssertionError(f"no column keeps the value {value}")  # the proofs disagree

@@ -51,6 +51,7 @@ import numpy as np
 
 from . import search_kernel as _jit_kernel
 from .board import RED, YELLOW, Board, BoardError, other
+from .classic_solver import ClassicSolver
 from .opening_book import OpeningBook, default_book
 from .rules import RuleSet, bitboards, standard
 
@@ -71,6 +72,7 @@ PAPER_WEIGHTS = (0, 200, 20, 2, 0, 0, 0, 0, 0)
 # 34 empty cells; share of what is left that the deepening gets before the move it found is checked)
 STRONG_PLAN: dict[str | int, tuple[float, float]] = {5: (0.4, 0.7), "perfect": (0.5, 0.4)}
 MAX_JIT_BITS = 62  # keys stay below 2**63 in numba's int64
+CLASSIC_TT = 4194301  # entries (a prime) of the classic solver's table at play time: 38 MB
 
 # level -> (fixed depth or None for "until the time runs out", noise sigma, chance of a random move)
 _LEVEL_PLAN: dict[int, tuple[int | None, float, float]] = {
@@ -188,8 +190,11 @@ class Engine:
         centre = (C - 1) / 2
         self.order = sorted(range(C), key=lambda c: (abs(c - centre), c))
         self._compile(tt_bits)
-        # the classic game's first moves come from a solved book at level perfect
-        self.book: OpeningBook | None = default_book() if is_classic(rules) else None
+        # the classic game at level perfect: the first moves from a solved book, the
+        # win/draw/loss solve by the classic solver (3-7x faster than the general kernel)
+        classic = is_classic(rules)
+        self.book: OpeningBook | None = default_book() if classic else None
+        self.classic: ClassicSolver | None = _classic_solver() if classic and not self.pure else None
         self._warm_up()
 
     def _warm_up(self) -> None:
@@ -266,10 +271,12 @@ class Engine:
             self.ctrl = np.zeros(1, np.float64)
 
     def clear(self) -> None:
-        """Forget the transposition table (benches use it for cold timings)."""
+        """Forget the transposition tables (benches use it for cold timings)."""
         slots = self.tt.slots
         for i in range(len(slots)) if self.pure else [slice(None)]:
             slots[i] = 0
+        if self.classic is not None:
+            self.classic.clear()
 
     # -- position handling --------------------------------------------------
     def _position(self, board: Board, player: int) -> _Position:
@@ -373,6 +380,24 @@ class Engine:
             if self._aborted():
                 return None
         raise AssertionError("no move keeps the value the search proved")
+
+    def _loses(self, pos: _Position, column: int, classic: ClassicSolver | None) -> bool | None:
+        """Is ``column`` proven to lose (None: the deadline came first)? A null-window
+        search below a draw, by the classic solver where there is one."""
+        if classic is not None:
+            before = int(classic.cnt[0])
+            lost = classic.move_loses(pos.mine, pos.mine | pos.theirs, pos.n, column, float(self.ctrl[0]))
+            self.cnt[0] += int(classic.cnt[0]) - before
+            return lost
+        v = self._move_value(pos, column, EXACT_DEPTH, -1, 0)
+        return None if self._aborted() else v <= -1
+
+    def _classic_wdl(self, pos: _Position, classic: ClassicSolver) -> tuple[int, int] | None:
+        """:meth:`_solve_wdl` by the classic solver, to the same deadline; its nodes are counted."""
+        before = int(classic.cnt[0])
+        found = classic.best_position(pos.mine, pos.mine | pos.theirs, pos.n, float(self.ctrl[0]))
+        self.cnt[0] += int(classic.cnt[0]) - before
+        return found
 
     def _exact_best_moves(self, pos: _Position, score: int) -> list[int] | None:
         best = []
@@ -491,6 +516,7 @@ class Engine:
             if self._move_value(pos, c, 1, -INF, INF) == SCALE * (self.cells - pos.n):
                 return Choice(c, 1, True, 1, int(self.cnt[0]) + i + 1, time.perf_counter() - t0, [c], None, 1,
                               SCALE * (self.cells - pos.n))
+        classic = self.classic if level == "perfect" else None
         if level == "perfect" and self.book is not None:
             entry = self.book.lookup_bits(pos.mine, pos.mine | pos.theirs)
             if entry is not None and entry[1] in pos.legal:
@@ -498,11 +524,11 @@ class Engine:
                 return Choice(col, value, True, self.cells - pos.n, 0, time.perf_counter() - t0, [col], None,
                               self.cells - pos.n if value == 0 else None, 0)
         if self.cells - pos.n > 34:
-            return self._guarded(pos, t0, deepen_share)
+            return self._guarded(pos, t0, deepen_share, classic)
         self._resume(t0 + solve_share * (deadline - t0))
-        wdl = self._solve_wdl(pos)
+        wdl = self._classic_wdl(pos, classic) if classic is not None else self._solve_wdl(pos)
         if wdl is None:
-            return self._guarded(pos, t0, deepen_share)
+            return self._guarded(pos, t0, deepen_share, classic)
         if wdl[0] == 1:
             # the rest of the limit looks for the fastest win, so the robot does not dawdle
             self.ctrl[0] = deadline
@@ -522,7 +548,7 @@ class Engine:
             choice.value, choice.exact = -1, True
         return choice
 
-    def _guarded(self, pos: _Position, t0: float, deepen_share: float) -> Choice:
+    def _guarded(self, pos: _Position, t0: float, deepen_share: float, classic: ClassicSolver | None) -> Choice:
         """Deepen, then try to prove the chosen move loses; if it does, drop it and repeat.
 
         Refuting a bad move is far cheaper than proving a good one: the
@@ -534,6 +560,7 @@ class Engine:
         to draw or better is played at once; one whose check runs out of time
         is played as the deepening chose it. After a refutation the search
         over the moves left gets 40% of what time remains, the check the rest.
+        The check is the classic solver's where there is one (``classic``).
         """
         deadline = self.deadline
         moves = list(pos.legal)
@@ -549,10 +576,10 @@ class Engine:
             else:
                 col = found[0] if found is not None else moves[0]
                 self._resume(deadline)
-                v = self._move_value(pos, col, EXACT_DEPTH, -1, 0)
-                if self._aborted():
+                loses = self._loses(pos, col, classic)
+                if loses is None:  # out of time
                     break
-                if v > -1:  # proven: at least a draw
+                if not loses:  # proven: at least a draw
                     choice = self._from_deepening(pos, found, t0)
                     choice.column, choice.best_moves = col, [col]
                     return choice
@@ -634,6 +661,15 @@ class Engine:
         if made:
             return f"this sets up a win by {next(iter(made.values()))}"
         return None
+
+
+@lru_cache(maxsize=1)
+def _classic_solver() -> ClassicSolver:
+    """One classic solver per process, shared by every classic engine (positions mean the
+    same to all of them), loaded before any clock starts."""
+    solver = ClassicSolver(CLASSIC_TT)
+    solver.best("3", until=time.perf_counter() + 0.01)  # compiles or loads the cached code
+    return solver
 
 
 def _minimal_placements(rules: RuleSet, player: int) -> frozenset[tuple[int, int, int]]:

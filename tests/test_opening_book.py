@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import random
+import time
 
 import pytest
 
@@ -62,6 +63,17 @@ def test_solver_sees_wins_and_full_columns(solver):
         solver.position("0000000")
     with pytest.raises(ValueError, match="over"):
         solver.best("0101010")
+
+
+def test_solver_checks_one_move_and_stops_on_time(solver):
+    """The check perfect runs on its move in the classic game, and the deadline it keeps."""
+    cur, mask, n = solver.position("34443")
+    assert solver.move_loses(cur, mask, n, 4) is True  # deep searches prefer 4 (see test_engine)
+    assert solver.move_loses(cur, mask, n, 3) is False
+    assert solver.move_loses(*solver.position("01010"), 2) is True  # yellow's column is left open
+    t = time.perf_counter()
+    assert solver.best("33", until=t + 0.05) is None
+    assert time.perf_counter() - t < 0.5
 
 
 def test_bitboards_match_the_rules_layout_and_mirror():
