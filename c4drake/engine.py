@@ -21,7 +21,9 @@ Levels (``Engine.choose(level=...)``):
   check that its move does not lose (30% rather than 60% of the rest).
 * ``"perfect"`` -- in the classic game's opening, the move of a solved book
   (:mod:`c4drake.opening_book`: every position after two and three chips,
-  then the book's own lines), because there one proof takes minutes. Else
+  then the book's own lines), because there one proof takes minutes; later
+  in the classic game the solve and the check below are the classic
+  solver's (:mod:`c4drake.classic_solver`, several times faster). Else
   a win/draw/loss solve on half the limit (a proven win or
   draw is kept, and the rest of the limit finds the fastest win); in a lost
   position the deepest iterative-deepening search in the limit picks the move.
