@@ -9,8 +9,11 @@ position's value:
 
 * every position after two chips (the robot moves third) and after three
   (it moves fourth), whatever was played;
-* with ``--plies 4`` or more, every position after the robot's own book move
-  and any reply, and so on: the book follows its own moves and every answer.
+* from four chips on (``--plies``, 6 in the shipped book), every position
+  after the book's own move and any reply: the book follows its own moves
+  and every answer. A book to four chips still lost 3 games in 300, all
+  at six (``114244``: only 2 keeps the draw, and a cold proof takes the
+  classic solver 3-4 s).
 
 In a lost position any move loses against best play, so the book stores the
 move of a fixed-depth search (depth ``LOST_DEPTH``, the same every time), the
@@ -24,7 +27,8 @@ as in the solver, so a book line serves either colour, and every entry also
 answers for its mirror image.
 
 Build or extend it (entries already in the file are kept, so a build can be
-stopped and resumed): ``python3 -m c4drake.opening_book --plies 4 --jobs 2``.
+stopped and resumed): ``python3 -m c4drake.opening_book --plies 6 --jobs 2``.
+The shipped book (1758 positions) took about 80 minutes on two cores.
 """
 from __future__ import annotations
 
@@ -242,7 +246,7 @@ def build(path: Path, plies: int, jobs: int, deadline: float | None) -> OpeningB
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m c4drake.opening_book", description=__doc__.split("\n\n")[0])
-    ap.add_argument("--plies", type=int, default=4, help="deepest position stored, in chips played (default 4)")
+    ap.add_argument("--plies", type=int, default=6, help="deepest position stored, in chips played (default 6)")
     ap.add_argument("--jobs", type=int, default=2, help="worker processes (each holds a 600 MB table)")
     ap.add_argument("--out", type=Path, default=BOOK_PATH, help="book file, extended in place")
     ap.add_argument("--minutes", type=float, default=None, help="stop after this long (resume later)")

@@ -101,7 +101,7 @@ def test_classic_rules_are_recognised_by_meaning():
 
 def test_the_shipped_book_covers_the_first_two_robot_moves_and_its_own_lines():
     book = OpeningBook.load(BOOK_PATH)
-    assert targets(book, 4) == []  # every position after two and three chips, and the book's lines after four
+    assert targets(book, 6) == []  # every position after two and three chips, the book's lines to six
     for moves, (value, column) in book.entries.items():
         board, outcome = play_outcome(standard(), [int(c) for c in moves])
         assert outcome is None and sum(board.heights) == len(moves)
