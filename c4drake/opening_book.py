@@ -11,9 +11,9 @@ position's value:
   (it moves fourth), whatever was played;
 * from four chips on (``--plies``, 6 in the shipped book), every position
   after the book's own move and any reply: the book follows its own moves
-  and every answer. A book to four chips still lost 3 games in 300, all
-  at six (``114244``: only 2 keeps the draw, and a cold proof takes the
-  classic solver 3-4 s).
+  and every answer. A book to four chips still lost 4 games in 300: three
+  at six chips (``114244``: only 2 keeps the draw, and a cold proof takes
+  the classic solver 3-4 s) and one at five (``32223``).
 
 In a lost position any move loses against best play, so the book stores the
 move of a fixed-depth search (depth ``LOST_DEPTH``, the same every time), the
