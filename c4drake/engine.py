@@ -490,7 +490,7 @@ class Engine:
         # into a loss it sees (so it still blocks a threat on the board)
         if p_random and (depth == 1 or top < SCALE) and _uniform(rng) < p_random:
             safe = [c for c in pos.legal if depth == 1 or vals[c] > -SCALE]
-            col = _pick(rng, safe or pos.legal)
+            col = _pick(rng, safe or best)  # every move loses: still the one that loses last
         elif sigma:
             noisy = {c: v + _gauss(rng, sigma) for c, v in vals.items()}
             col = max(pos.legal, key=lambda c: noisy[c])

@@ -74,6 +74,16 @@ def test_never_hands_the_opponent_a_capped_row():
         assert eng.choose(board, YELLOW, level=level, time_limit=0.3).column != 3
 
 
+def test_a_random_move_where_every_move_loses_is_still_one_that_loses_last():
+    """Level 2's occasional random move: here every move loses within its horizon,
+    and 3 loses at once; over many seeds it must never be the pick."""
+    rules = variant("capped", 4, 5)
+    board = Board.from_text([".....", ".....", "YY...", "RRR.Y"])
+    eng = Engine(rules)
+    picks = {eng.choose(board, YELLOW, level=2, time_limit=0.3, rng=random.Random(s)).column for s in range(200)}
+    assert 3 not in picks and len(picks) > 1
+
+
 def _refuted(engine: Engine, board: Board, player: int, column: int) -> bool:
     """Is ``column`` proven to lose (a null-window search below a draw)?"""
     pos = _Position(engine, board, player)
