@@ -8,8 +8,10 @@ This module trades it away: wins are found with the shift tricks of
 Pascal Pons' solver (github.com/PascalPons/connect4), moves are ordered by
 the threats they make, moves that hand the opponent a win are never tried,
 and the score bounds of Pons' weak solve prune the rest. It is used to build
-the opening book (:mod:`c4drake.opening_book`) and is cross-checked against
-the engine in the tests; the engine itself never calls it.
+the opening book (:mod:`c4drake.opening_book`), by the engine at level
+``perfect`` in the classic game (its win/draw/loss solve and the check of its
+move, to the move's deadline), and is cross-checked against the engine in
+the tests.
 
 Bit layout (Pons'): bit ``c * 7 + r`` for column ``c``, row ``r`` (0 at the
 bottom); bit 6 of each column is a sentinel that stays empty. A position is
@@ -127,6 +129,11 @@ def _negamax(cur, mask, n, alpha, beta, keys, vals, order, buf, cnt, until):
     return alpha
 
 
+def _can_win_now(cur: int, mask: int) -> bool:
+    """Whether the side to move has a playable winning cell (negamax assumes not)."""
+    return bool(_winning_cells(cur, mask) & (mask + BOTTOM) & BOARD)
+
+
 class ClassicSolver:
     """Win/draw/loss of classic positions; the table is kept between calls, so
     solving the children of one position after another reuses the work."""
@@ -173,7 +180,7 @@ class ClassicSolver:
 
     def wdl(self, cur: int, mask: int, n: int) -> int | None:
         """1, 0 or -1 for the side to move (the game must not be over); None on timeout."""
-        if _winning_cells(cur, mask) & (mask + BOTTOM) & BOARD:
+        if _can_win_now(cur, mask):
             return 1
         if n >= CELLS:
             return 0
@@ -192,7 +199,7 @@ class ClassicSolver:
         c2, m2, n2 = self.after(cur, mask, n, column)
         if self.won_by_last(c2, m2) or n2 >= CELLS:
             return False
-        if _winning_cells(c2, m2) & (m2 + BOTTOM) & BOARD:
+        if _can_win_now(c2, m2):
             return True  # the opponent wins at once
         self.until[0] = until
         self.cnt[1] = 0
@@ -227,7 +234,7 @@ class ClassicSolver:
                 return value, c  # a win on the spot (the value is then a win)
             if n2 >= CELLS:
                 kept = value == 0
-            elif _winning_cells(c2, m2) & (m2 + BOTTOM) & BOARD:
+            elif _can_win_now(c2, m2):
                 kept = False  # the opponent wins at once
             else:
                 above = self._null(c2, m2, n2, -value)  # is the opponent's score above -value?

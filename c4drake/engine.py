@@ -387,19 +387,16 @@ class Engine:
         """Is ``column`` proven to lose (None: the deadline came first)? A null-window
         search below a draw, by the classic solver where there is one."""
         if classic is not None:
-            before = int(classic.cnt[0])
-            lost = classic.move_loses(pos.mine, pos.mine | pos.theirs, pos.n, column, float(self.ctrl[0]))
-            self.cnt[0] += int(classic.cnt[0]) - before
-            return lost
+            return self._classic(classic, classic.move_loses, pos, column)
         v = self._move_value(pos, column, EXACT_DEPTH, -1, 0)
         return None if self._aborted() else v <= -1
 
-    def _classic_wdl(self, pos: _Position, classic: ClassicSolver) -> tuple[int, int] | None:
-        """:meth:`_solve_wdl` by the classic solver, to the same deadline; its nodes are counted."""
+    def _classic(self, classic: ClassicSolver, method: Any, pos: _Position, *args: int) -> Any:
+        """A classic solver call on ``pos`` to the engine's current deadline, its nodes counted as ours."""
         before = int(classic.cnt[0])
-        found = classic.best_position(pos.mine, pos.mine | pos.theirs, pos.n, float(self.ctrl[0]))
+        result = method(pos.mine, pos.mine | pos.theirs, pos.n, *args, until=float(self.ctrl[0]))
         self.cnt[0] += int(classic.cnt[0]) - before
-        return found
+        return result
 
     def _exact_best_moves(self, pos: _Position, score: int) -> list[int] | None:
         best = []
@@ -528,7 +525,7 @@ class Engine:
         if self.cells - pos.n > 34:
             return self._guarded(pos, t0, deepen_share, classic)
         self._resume(t0 + solve_share * (deadline - t0))
-        wdl = self._classic_wdl(pos, classic) if classic is not None else self._solve_wdl(pos)
+        wdl = self._classic(classic, classic.best_position, pos) if classic is not None else self._solve_wdl(pos)
         if wdl is None:
             return self._guarded(pos, t0, deepen_share, classic)
         if wdl[0] == 1:
