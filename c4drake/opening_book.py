@@ -33,6 +33,7 @@ The shipped book (1758 positions) took about 80 minutes on two cores.
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import multiprocessing
 import sys
@@ -41,7 +42,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from .board import YELLOW, Board
-from .classic_solver import ClassicSolver
+from .classic_solver import ORDER, ClassicSolver
 from .rules import bitboards
 
 BOOK_PATH = Path(__file__).parent / "data" / "opening_book.json"
@@ -138,7 +139,7 @@ def targets(book: OpeningBook, plies: int) -> list[str]:
     layers: dict[int, list[str]] = {}
     for n in range(2, plies + 1):
         if n <= 3:
-            seqs = [a + b + (c if n == 3 else "") for a in "0123456" for b in "0123456" for c in "0123456"]
+            seqs = ["".join(cols) for cols in itertools.product("0123456", repeat=n)]
         else:
             seqs = []
             for s in layers[n - 2]:
@@ -167,9 +168,7 @@ def derive(book: OpeningBook, seqs: list[str]) -> dict[str, tuple[int, int | Non
     out: dict[str, tuple[int, int | None]] = {}
     for seq in seqs:
         values = []
-        for c in (3, 2, 4, 1, 5, 0, 6):
-            if seq.count(str(c)) >= H:
-                continue
+        for c in (c for c in ORDER if c in _legal(seq)):
             entry = book.lookup_bits(*position(seq + str(c)))
             if entry is None:
                 break
