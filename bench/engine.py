@@ -25,12 +25,12 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 
-from c4drake.board import RED, YELLOW, Board, other
-from c4drake.engine import Engine, _normal_level, _Position
-from c4drake.engine_reference import VARIANTS, random_positions, reference_solve, variant
-from c4drake.rules import RuleSet, standard
-
-
+from c4drake.game.board import RED, YELLOW, Board, other
+from c4drake.game.match import opening, play_game, random_chooser
+from c4drake.game.rules import RuleSet, standard
+from c4drake.search.engine import Engine, _Position
+from c4drake.search.levels import parse_level
+from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant
 
 
 def verify() -> None:
@@ -164,32 +164,31 @@ def play_match(args: tuple[str | int, str, int, int, float, int]
     rng = random.Random(seed)
     w = l_ = d = 0
     secs, worst, lost = [], 0.0, []
+
+    def robot_move(board: Board, player: int) -> int:
+        nonlocal worst
+        t = time.perf_counter()
+        col = engine.choose(board, player, level=level, time_limit=limit, rng=rng).column
+        dt = time.perf_counter() - t
+        secs.append(dt)
+        worst = max(worst, dt / limit)
+        return col
+
+    def paper_move(board: Board, player: int) -> int:
+        return engine.choose(board, player, level="paper", rng=rng).column
+
+    other_move = random_chooser(rng) if opponent == "random" else paper_move
     for g in range(games):
         robot = YELLOW if (first + g) % 2 == 0 else RED
-        board, player, result = rules.new_board(), YELLOW, None
-        while result is None:
-            if sum(board.heights) < 2:
-                col = rng.choice(board.legal_moves())
-            elif player == robot:
-                t = time.perf_counter()
-                col = engine.choose(board, player, level=level, time_limit=limit, rng=rng).column
-                dt = time.perf_counter() - t
-                secs.append(dt)
-                worst = max(worst, dt / limit)
-            elif opponent == "random":
-                col = rng.choice(board.legal_moves())
-            else:
-                col = engine.choose(board, player, level="paper", rng=rng).column
-            board.drop(col, player)
-            result = rules.outcome_after_move(board)
-            player = other(player)
+        played = play_game(rules, {robot: opening(rng, 2, robot_move), other(robot): opening(rng, 2, other_move)})
+        result = played.outcome
         if result == 0:
             d += 1
         elif result == robot:
             w += 1
         else:
             l_ += 1
-            lost.append(f"{'yellow' if robot == YELLOW else 'red'}: {''.join(str(c) for _, c in board.history)}")
+            lost.append(f"{'yellow' if robot == YELLOW else 'red'}: {played.moves}")
     return w, l_, d, statistics.mean(secs) if secs else 0.0, worst, len(secs), lost
 
 
@@ -247,7 +246,7 @@ def main() -> None:
     if "time" in parts:
         time_limits()
     if "match" in parts:
-        levels = [_normal_level(x) for x in args.levels.split(",")]
+        levels = [parse_level(x) for x in args.levels.split(",")]
         match(levels, args.opponents.split(","), args.games, args.match_time, args.random_time, args.workers,
               args.seed)
     sys.stdout.flush()

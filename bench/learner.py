@@ -20,11 +20,12 @@ from statistics import mean
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from c4drake.board import YELLOW  # noqa: E402
-from c4drake.experiments import agreement, random_pattern, run_variants  # noqa: E402
-from c4drake.learner import teach  # noqa: E402
-from c4drake.rules import Condition, RuleSet, standard  # noqa: E402
-from c4drake.teacher import SimulatedTeacher  # noqa: E402
+from c4drake.experiments.agreement import agreement  # noqa: E402
+from c4drake.experiments.variants import random_pattern, run_variants  # noqa: E402
+from c4drake.game.board import YELLOW  # noqa: E402
+from c4drake.game.rules import Condition, RuleSet, standard  # noqa: E402
+from c4drake.learn.session import teach  # noqa: E402
+from c4drake.learn.teacher import SimulatedTeacher  # noqa: E402
 
 ROW4 = ((0, 0, "own"), (0, 1, "own"), (0, 2, "own"), (0, 3, "own"))
 SQUARE = ((0, 0, "own"), (0, 1, "own"), (1, 0, "own"), (1, 1, "own"))

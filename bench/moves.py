@@ -14,10 +14,12 @@ import argparse
 import statistics
 import time
 
-from c4drake.board import NAME, YELLOW
-from c4drake.game_runner import blocking_chooser, engine_chooser, play_game
+from c4drake.game.board import NAME, YELLOW
+from c4drake.game.match import scripted_chooser, win_or_block
+from c4drake.game.rules import standard
+from c4drake.game_runner import play_game
 from c4drake.robot import Robot
-from c4drake.rules import standard
+from c4drake.search.engine import engine_chooser
 
 
 def main() -> None:
@@ -47,7 +49,7 @@ def main() -> None:
     rules = standard()
     for game in range(args.games):
         c0 = time.process_time()
-        opponent = blocking_chooser(rules, [3, 2, 4, 1, 5, 0, 6, 3, 2, 4, 1, 5])
+        opponent = win_or_block(rules, scripted_chooser([3, 2, 4, 1, 5, 0, 6, 3, 2, 4, 1, 5]))
         result = play_game(robot, rules, engine_chooser(rules, seed=game), opponent,
                            robot_colour=YELLOW)
         robot_moves = [m.wall_s for m in result.moves if m.by_robot]

@@ -8,8 +8,8 @@ import argparse
 import random
 import time
 
-from c4drake.board import RED, YELLOW, Board, other
-from c4drake.rules import bit, bitboards, standard
+from c4drake.game.board import RED, YELLOW, Board, other
+from c4drake.game.rules import bit, bitboards, standard
 
 
 def random_positions(n: int, rng: random.Random) -> list[Board]:

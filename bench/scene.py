@@ -19,10 +19,10 @@ import time
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from c4drake.board import RED, YELLOW, Board
-from c4drake.render import LIGHTING, Renderer, add_noise, jitter_pose
-from c4drake.station import build_station
-from c4drake.vision import read_board
+from c4drake.game.board import RED, YELLOW, Board
+from c4drake.perceive.render import LIGHTING, Renderer, add_noise, jitter_pose
+from c4drake.perceive.vision import read_board
+from c4drake.sim.station import build_station
 
 
 def legal_board(rng: random.Random) -> Board:

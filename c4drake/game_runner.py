@@ -2,79 +2,24 @@
 the opponent's dropped into the slots, the board read by the robot's camera
 after every move, the outcome decided by the rule set in play.
 
-The robot's moves come from any `choose(board, player) -> column` callable
-(the engine through `engine_chooser`, or anything else), the opponent's from
-another one (`scripted_chooser` for tests and benchmarks).
+The robot's moves come from any chooser (`c4drake.game.match`: the engine
+through `c4drake.search.engine.engine_chooser`, or anything else), the
+opponent's from another one; the loop is the one every game uses
+(`c4drake.game.match.play_game`), with the moves made in the scene.
 """
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
 
-from c4drake.board import NAME, YELLOW, Board, other
-from c4drake.rules import RuleSet
-
-Chooser = Callable[[Board, int], int]
+from c4drake.game import match
+from c4drake.game.board import NAME, YELLOW, Board, other
+from c4drake.game.match import Chooser
+from c4drake.game.rules import RuleSet
 
 
 class GameError(RuntimeError):
     """The game could not go on (a robot move that the camera could not confirm)."""
-
-
-def engine_chooser(rules: RuleSet, level: str | int = 3, time_limit: float = 0.5, seed: int | None = 0) -> Chooser:
-    """The play engine as a chooser (imported lazily: it compiles its kernel on first use).
-
-    `seed` makes the engine's move noise reproducible (None: a fresh game each time)."""
-    import random
-
-    from c4drake.engine import Engine
-
-    engine = Engine(rules)
-    rng = random.Random(seed) if seed is not None else None
-
-    def choose(board: Board, player: int) -> int:
-        return int(engine.choose(board, player, level=level, time_limit=time_limit, rng=rng).column)
-
-    return choose
-
-
-def scripted_chooser(columns: Sequence[int]) -> Chooser:
-    """Plays the first still-open column of `columns` not yet used up, in order;
-    when the script runs out, the leftmost open column."""
-    queue = list(columns)
-
-    def choose(board: Board, player: int) -> int:
-        while queue:
-            c = queue.pop(0)
-            if board.can_drop(c):
-                return c
-        return board.legal_moves()[0]
-
-    return choose
-
-
-def blocking_chooser(rules: RuleSet, columns: Sequence[int]) -> Chooser:
-    """A simple opponent: wins at once when it can, blocks the other side's
-    immediate win, otherwise plays like `scripted_chooser(columns)`."""
-    scripted = scripted_chooser(columns)
-
-    def winning_drop(board: Board, player: int) -> int | None:
-        for c in board.legal_moves():
-            trial = board.copy()
-            trial.drop(c, player)
-            if rules.is_win(trial, player):
-                return c
-        return None
-
-    def choose(board: Board, player: int) -> int:
-        for who in (player, other(player)):
-            c = winning_drop(board, who)
-            if c is not None:
-                return c
-        return scripted(board, player)
-
-    return choose
 
 
 @dataclass
@@ -120,31 +65,26 @@ def play_game(robot, rules: RuleSet, robot_choose: Chooser, opponent_choose: Cho
     t0 = time.perf_counter()
     robot.clear_board()
     result = GameResult()
-    player = first
-    limit = max_moves if max_moves is not None else rules.rows * rules.columns
-    for number in range(1, limit + 1):
+
+    def act(board: Board, player: int, column: int) -> Board:
         tm = time.perf_counter()
+        number = len(result.moves) + 1
         if player == robot_colour:
-            column = robot_choose(robot.board.copy(), player)
             report = robot.robot_move(column, player)
             if not report.ok and report.landed_column is None:
                 result.moves.append(MoveRecord(number, player, column, True, False, report.seen_board,
                                                time.perf_counter() - tm, report.message))
                 raise GameError(f"move {number}: {report.message}")
-            column = report.landed_column
-            message = report.message
-            seen = report.seen_board          # robot_move read the board after the move
+            column, message, seen = report.landed_column, report.message, report.seen_board
         else:
-            column = opponent_choose(robot.board.copy(), player)
             robot.person_drop(column, player)
-            message = ""
-            seen = robot.look().board
+            message, seen = "", robot.look().board
         result.moves.append(MoveRecord(number, player, column, player == robot_colour, seen == robot.board, seen,
                                        time.perf_counter() - tm, message))
-        result.outcome = rules.outcome_after_move(robot.board)
-        if result.outcome is not None:
-            break
-        player = other(player)
-    result.board = robot.board.copy()
+        return robot.board.copy()
+
+    choosers = {robot_colour: robot_choose, other(robot_colour): opponent_choose}
+    played = match.play_game(rules, choosers, first=first, act=act, max_moves=max_moves)
+    result.outcome, result.board = played.outcome, played.board
     result.wall_s = time.perf_counter() - t0
     return result

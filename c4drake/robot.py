@@ -18,13 +18,13 @@ from pydrake.geometry import Meshcat
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import LoadModelDirectives
 
-from c4drake.board import NAME, Board
-from c4drake.render import board_picture, render_state
-from c4drake.rules import RuleSet
-from c4drake.station import ColumnFullError, StationError, build_station, models_dir
-from c4drake.vision import VisionResult, read_board
+from c4drake.game.board import NAME, Board
+from c4drake.game.rules import RuleSet
+from c4drake.perceive.localise import BoardFix, locate
+from c4drake.perceive.render import board_picture, render_state
+from c4drake.perceive.vision import VisionResult, read_board
+from c4drake.sim.station import ColumnFullError, StationError, build_station, models_dir
 from planning.execute import ArmDriver, Execution, without_rendering
-from planning.localise import BoardFix, locate
 from planning.ik import IkError
 from planning.planner import ColumnPlanner, PlanningError
 from planning.scene_frames import board_body_pose, frames_from_plant

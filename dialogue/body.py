@@ -11,7 +11,7 @@ from typing import Protocol
 
 import numpy as np
 
-from c4drake.board import Board
+from c4drake.game.board import Board
 
 
 class Sight(Protocol):

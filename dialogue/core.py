@@ -23,8 +23,10 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
-from c4drake.board import NAME, RED, YELLOW, Board, BoardError, other
-from c4drake.rules import Condition, RuleSet
+from c4drake.game.board import NAME, RED, YELLOW, Board, BoardError, other
+from c4drake.game.rules import Condition, RuleSet
+from c4drake.game.words import article, line_name, number_word, read_number, unique_name
+from c4drake.search.levels import read_level
 
 from .body import Body
 from .progress import Answer, Progress, forget, progress_path
@@ -35,7 +37,6 @@ YES = {"y", "yes", "yeah", "yep", "yup", "sure", "ok", "okay", "of course", "rig
 NO = {"n", "no", "nope", "nah", "not really", "wrong", "false"}
 DONE_WORDS = {"done", "i am done", "i'm done", "im done", "finished", "that's it", "thats it"}
 QUIT_WORDS = {"quit", "exit", "bye", "goodbye", "stop"}
-LEVELS = ("paper", "1", "2", "3", "4", "5", "perfect")
 
 
 class Phase(enum.Enum):
@@ -84,37 +85,10 @@ def yes_no(text: str) -> bool | None:
     return None
 
 
-def parse_level(text: str) -> str | int | None:
-    t = text.strip().lower().removeprefix("level").strip()
-    if t in ("paper", "perfect"):
-        return t
-    if t in ("1", "2", "3", "4", "5"):
-        return int(t)
-    return None
-
-
-NUMBER = {1: "one", 2: "two", 3: "three", 4: "four", 5: "five", 6: "six", 7: "seven"}
-
-
 def condition_words(cond: Condition) -> str:
     """Words for a condition: the learner's description when it left one, else its name."""
     desc = cond.extra.get("description")
     return str(desc) if desc else f"the '{cond.name}' pattern"
-
-
-def _line_shape(cells: list[tuple[int, int]]) -> str | None:
-    """'row', 'column', 'diagonal' or 'anti-diagonal' when the cells are consecutive on one line."""
-    if len(cells) < 2:
-        return None
-    cells = sorted(cells)
-    (r0, c0), (r1, c1) = cells[0], cells[1]
-    step = (r1 - r0, c1 - c0)
-    names = {(0, 1): "row", (1, 0): "column", (1, 1): "diagonal", (1, -1): "anti-diagonal"}
-    if step not in names:
-        return None
-    if all((r - r0, c - c0) == (i * step[0], i * step[1]) for i, (r, c) in enumerate(cells)):
-        return names[step]
-    return None
 
 
 def win_words(cond: Condition, player: int) -> str:
@@ -122,17 +96,17 @@ def win_words(cond: Condition, player: int) -> str:
     own = [(dr, dc) for dr, dc, chip in cond.cells if chip == "own"]
     n_other = sum(1 for *_, chip in cond.cells if chip == "other")
     n_empty = sum(1 for *_, chip in cond.cells if chip == "empty")
-    count = NUMBER.get(len(own), str(len(own)))
-    shape = _line_shape(own)
+    count = number_word(len(own))
+    shape = line_name(own)
     if shape:
-        words = f"{count} {NAME[player]} chips in {'an' if shape[0] == 'a' else 'a'} {shape}"
+        words = f"{count} {NAME[player]} chips in {article(shape)}"
     else:
         words = f"{count} {NAME[player]} chips in the '{cond.name}' pattern"
     extras = []
     if n_other:
-        extras.append(f"{NUMBER.get(n_other, n_other)} {NAME[other(player)]} chip{'s' if n_other > 1 else ''}")
+        extras.append(f"{number_word(n_other)} {NAME[other(player)]} chip{'s' if n_other > 1 else ''}")
     if n_empty:
-        extras.append(f"{NUMBER.get(n_empty, n_empty)} empty cell{'s' if n_empty > 1 else ''}")
+        extras.append(f"{number_word(n_empty)} empty cell{'s' if n_empty > 1 else ''}")
     if extras:
         words += " with " + " and ".join(extras)
     if cond.anchors != "any":
@@ -480,11 +454,7 @@ class Dialogue:
 
     def _on_players(self, text: str) -> None:
         t = text.lower().strip().rstrip(".")
-        words = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6}
-        n = words.get(t)
-        if n is None:
-            m = re.fullmatch(r"(\d+)( players?)?", t)
-            n = int(m.group(1)) if m else None
+        n = read_number(re.sub(r"\s*players?$", "", t))
         if n is None:
             self.robot("Please tell me a number, like 2." if t else
                        "I didn't hear a number: how many players can play this game?")
@@ -644,7 +614,7 @@ class Dialogue:
 
     # -- questions ------------------------------------------------------------
     def _make_learner(self, demo: Board) -> bool:
-        from c4drake.learner import ConditionLearner
+        from c4drake.learn.learner import ConditionLearner
 
         known = self.rules if self.rules and self.rules.conditions else None
         try:
@@ -706,7 +676,7 @@ class Dialogue:
         self.robot(f"(picture saved to {path})")
 
     def _halfblocks(self, image: np.ndarray) -> str:
-        from c4drake.render import to_halfblocks
+        from c4drake.perceive.render import to_halfblocks
 
         return to_halfblocks(image, self.settings.picture_width)
 
@@ -791,7 +761,7 @@ class Dialogue:
 
     def _on_level(self, text: str) -> None:
         if text:
-            level = parse_level(text)
+            level = read_level(text)
             if level is None:
                 self.robot(f"'{text}' is not a level: say 1, 2, 3, 4, 5, 'paper' or 'perfect'.")
                 return
@@ -816,7 +786,7 @@ class Dialogue:
         self._start_game(person)
 
     def _start_game(self, person: int) -> None:
-        from c4drake.engine import Engine
+        from c4drake.search.engine import Engine
 
         assert self.rules is not None
         self.body.clear_board()
@@ -959,14 +929,6 @@ def side_by_side(left: str, right: str, left_width: int, gap: int = 3) -> str:
     b = [""] * top + b
     a = a + [" " * left_width] * (len(b) - len(a))
     return "\n".join(la + " " * gap + (b[i] if i < len(b) else "") for i, la in enumerate(a))
-
-
-def unique_name(name: str, taken: set[str]) -> str:
-    """'column', 'column-2', ...: the engine explains its moves by condition names."""
-    k, out = 2, name
-    while out in taken:
-        out, k = f"{name}-{k}", k + 1
-    return out
 
 
 def parse_drop(text: str) -> tuple[int, int] | None:

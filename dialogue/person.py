@@ -10,8 +10,8 @@ from __future__ import annotations
 import random
 from typing import Any, Callable
 
-from c4drake.board import RED, Board
-from c4drake.rules import RuleSet
+from c4drake.game.board import RED, Board
+from c4drake.game.rules import RuleSet
 
 from .core import Dialogue, Phase
 
@@ -87,7 +87,7 @@ class SimulatedPerson:
         return "quit"
 
     def _move(self, d: Dialogue) -> int:
-        from c4drake.engine import Engine
+        from c4drake.search.engine import Engine
 
         g = d.game
         assert g is not None

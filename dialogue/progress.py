@@ -11,7 +11,7 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from c4drake.board import Board, BoardError
+from c4drake.game.board import Board, BoardError
 
 FORMAT = "c4drake.progress/1"
 

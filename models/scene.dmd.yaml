@@ -1,4 +1,4 @@
-# The c4drake scene (world z up, floor z = 0). Contract: /work/brief-drake.md.
+# The c4drake scene (world z up, floor z = 0). Contract: docs/scene.md.
 # Robot at the origin facing +x; board slot mid-plane at x = 0.72; the person
 # stands at x > 1.2 looking toward -x. station.py may drop the `baxter`
 # directives (with_robot=False) and moves the board for `board_pose`.

@@ -14,10 +14,10 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from pydrake.math import RigidTransform
 
-from c4drake.station import build_station
+from c4drake.perceive.localise import locate
+from c4drake.sim.station import build_station
 from planning.execute import ArmDriver, without_rendering
 from planning.ik import IkError
-from planning.localise import locate
 from planning.planner import ColumnPlanner, slot_line_distance
 from planning.scene_frames import board_body_pose, frames_from_plant
 from planning.trajectory import CHECK_CLEARANCE, plan_move

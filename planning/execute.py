@@ -28,7 +28,7 @@ def without_rendering(station, root_context) -> None:
     every plant step (measured: 1.45-2.0 instead of 0.9-1.15 CPU seconds per
     simulated second of an arm move). A context that only simulates never needs
     it; pictures come from a second context (see `c4drake.robot.Robot`)."""
-    from c4drake.station import RENDERER
+    from c4drake.sim.station import RENDERER
 
     sg_context = station.scene_graph.GetMyMutableContextFromRoot(root_context)
     if station.scene_graph.HasRenderer(sg_context, RENDERER):

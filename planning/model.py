@@ -2,7 +2,7 @@
 and feeder collision geometry.
 
 Why a separate plant: inverse kinematics on the full 42-chip station plant is
-slow and fails (DRAKE-NOTES), while the arm only needs to know where the static
+slow and fails (docs/drake.md), while the arm only needs to know where the static
 obstacles are. Obstacle shapes are copied from the station's SceneGraph, so no
 board or table dimension is written twice; the board can be placed at a
 *measured* pose (board localisation) instead of its modelled one.

@@ -4,7 +4,7 @@ board, table or feeder number.
 
 Works on the station's plant (C's `build_station`) or on any plant loaded from
 `models/scene.dmd.yaml`; model instances and frames are looked up by the names
-of the scene contract (brief-drake.md).
+of the scene contract (docs/scene.md).
 """
 from __future__ import annotations
 

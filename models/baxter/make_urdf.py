@@ -1,7 +1,7 @@
 """Writes models/baxter/baxter.urdf: our own primitive-geometry Baxter.
 
 Kinematics, limits, velocities, efforts and masses are the published ones
-(shared/spec/BAXTER.md); geometry is cylinders (radius 0.06 for the arm) and
+(docs/baxter.md); geometry is cylinders (radius 0.06 for the arm) and
 boxes so that distance queries stay cheap. Kept as a generator because the two
 arms mirror each other and hand-editing 2 x 7 joints invites slips.
 Regenerate with ``python models/baxter/make_urdf.py``.

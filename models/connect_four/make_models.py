@@ -19,7 +19,7 @@ CHIP_RADIUS = 0.0165
 CHIP_THICKNESS = 0.0065
 CHIP_MASS = 0.005
 CHIPS_PER_COLOUR = 21
-SLOT_GAP = CHIP_THICKNESS + 0.004      # DRAKE-NOTES: thickness + 4 mm lands every chip
+SLOT_GAP = CHIP_THICKNESS + 0.004      # docs/drake.md: thickness + 4 mm lands every chip
 WALL = 0.005                           # front/back wall thickness (x)
 COLUMN_PITCH = 0.040
 ROW_PITCH = 2 * CHIP_RADIUS            # chips stack rim on rim
@@ -32,7 +32,7 @@ FACE_BOTTOM = 0.008
 FOOT_H = 0.006
 CHAMFER_LEN, CHAMFER_T, CHAMFER_DEG = 0.014, 0.003, 40.0
 
-# Contact: 5 g chips sink with the default penetration allowance (DRAKE-NOTES).
+# Contact: 5 g chips sink with the default penetration allowance (docs/drake.md).
 CHIP_CONTACT = dict(stiffness=2.0e4, dissipation=1.0, mu_static=0.4, mu_dynamic=0.3)
 BOARD_CONTACT = dict(stiffness=2.0e4, dissipation=1.0, mu_static=0.4, mu_dynamic=0.3)
 

@@ -1,0 +1,121 @@
+"""`c4drake teach` and `c4drake experiment`: learning sessions and the paper's experiments.
+
+`teach` runs a whole session against a simulated teacher holding a true rule
+file and writes what the robot learned; `experiment variants|ablation|standard`
+repeat the paper's three experiments (``c4drake.experiments``).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+from c4drake.game.rules import RuleSet
+from c4drake.search.levels import LEVEL_NAMES, parse_level
+
+
+def _positive(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
+    return value
+
+
+def _noise(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}") from None
+    if not 0.0 <= value < 0.5:
+        raise argparse.ArgumentTypeError(f"noise must be in [0, 0.5), got {value}")
+    return value
+
+
+def add_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("teach", help="a whole teaching session against a simulated teacher holding TRUTH",
+                       description="Pre-win questions, demonstrations, yes/no questions and the stated-back "
+                                   "check against a simulated teacher; writes the learned rules.")
+    p.add_argument("--truth", required=True, type=Path, help="the teacher's true rules file")
+    p.add_argument("--out", required=True, type=Path, help="where to write the learned rules file")
+    p.add_argument("--seed", type=int, default=0, help="teacher's random seed (default 0)")
+    p.add_argument("--budget", type=_positive, default=15, help="most questions per condition (default 15)")
+    p.add_argument("--noise", type=_noise, default=0.0, help="chance the teacher answers a question wrongly")
+    p.add_argument("--report", type=Path, help="write a JSON report of the session here")
+    p.add_argument("--quiet", action="store_true", help="do not print the transcript")
+    p.set_defaults(func=_teach)
+
+    e = sub.add_parser("experiment", help="the paper's experiments (variants, ablation, standard)")
+    es = e.add_subparsers(dest="experiment", metavar="EXPERIMENT")
+    v = es.add_parser("variants", help="random patterns taught from one demonstration, then random games")
+    v.add_argument("--patterns", type=_positive, default=50, help="random patterns (default 50)")
+    v.add_argument("--games", type=_positive, default=10, help="random games per pattern (default 10)")
+    v.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    v.add_argument("--json", action="store_true", help="print one JSON object")
+    v.set_defaults(func=_variants)
+    a = es.add_parser("ablation", help="detection accuracy with each question type removed (paper's Table)")
+    a.add_argument("--games", type=_positive, default=30, help="random games per cell (default 30)")
+    a.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    a.add_argument("--json", action="store_true", help="print one JSON object")
+    a.set_defaults(func=_ablation)
+    s = es.add_parser("standard", help="the paper's first experiment: learn the standard game, play 10 games")
+    s.add_argument("--games", type=_positive, default=10, help="games per level (default 10)")
+    s.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    s.add_argument("--strong-level", default="5", choices=LEVEL_NAMES, help="the strong level to compare (default 5)")
+    s.add_argument("--strong-time", type=float, default=1.0, help="seconds per move at the strong level")
+    s.add_argument("--json", action="store_true", help="print one JSON object")
+    s.set_defaults(func=_standard)
+    e.set_defaults(func=lambda args: (e.print_help(), 0)[1])
+
+
+def _teach(args: argparse.Namespace) -> int:
+    from c4drake.learn.session import teach
+    from c4drake.learn.teacher import SimulatedTeacher
+
+    truth = RuleSet.load(args.truth)
+    teacher = SimulatedTeacher(truth, seed=args.seed, noise=args.noise)
+    log = None if args.quiet else (lambda line: print(line, flush=True))
+    rules, report = teach(teacher, budget=args.budget, log=log)
+    rules.extra["learned_from"] = f"simulated teacher holding {args.truth.name}, seed {args.seed}"
+    rules.save(args.out)
+    summary = {"conditions": [{"name": c["name"], "questions": c["questions"]} for c in report["conditions"]],
+               "questions_total": report["questions_total"]}
+    if args.report:
+        full = dict(report)
+        full["details"] = report["conditions"]
+        full.update(summary)
+        full["noise"] = args.noise
+        full["teacher_flipped"] = teacher.flipped
+        args.report.parent.mkdir(parents=True, exist_ok=True)
+        args.report.write_text(json.dumps(full, indent=1) + "\n")
+    print(f"learned {len(rules.conditions)} condition(s) with {report['questions_total']} questions; "
+          f"wrote {args.out}", file=sys.stderr if not args.quiet else sys.stdout)
+    return 0
+
+
+def _variants(args: argparse.Namespace) -> int:
+    from c4drake.experiments.variants import format_variants, run_variants
+
+    res = run_variants(args.patterns, args.games, args.seed)
+    print(json.dumps(res, indent=1) if args.json else format_variants(res))
+    return 0
+
+
+def _ablation(args: argparse.Namespace) -> int:
+    from c4drake.experiments.ablation import format_ablation, run_ablation
+
+    res = run_ablation(args.games, args.seed)
+    print(json.dumps(res, indent=1) if args.json else format_ablation(res))
+    return 0
+
+
+def _standard(args: argparse.Namespace) -> int:
+    from c4drake.experiments.standard import report, run_standard
+
+    res = run_standard(args.games, args.seed, strong_level=parse_level(args.strong_level),
+                       strong_time=args.strong_time)
+    print(json.dumps(res) if args.json else report(res))
+    return 0

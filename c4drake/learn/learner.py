@@ -1,0 +1,1153 @@
+"""The active learner: one demonstration plus yes/no questions give a win condition.
+
+``ConditionLearner`` is an incremental, UI-agnostic session: ask it for the
+next question, show the person the board, feed back the yes/no answer, repeat
+until it returns None, then read ``result()`` / ``describe()``. Questions are
+made the paper's way: the demonstrated branch of the game tree is manipulated
+(``translate``, ``add_action``, ``remove_action``) and turned back into a
+board; every question board is a legal position (gravity, and chip counts
+that alternating play from an empty board can reach).
+
+What is learned (see ``hypotheses``): which demonstrated chips matter (yellow
+= own, red = other), which nearby empty cells must stay empty, where the
+pattern may be placed and whether red wins the same way. The version space of
+hypotheses consistent with the answers is kept exactly (chips, placement and
+winners explicitly; empty cells by group tests, and every earlier answer is
+read again whenever those settle more cells); a question is only asked when
+some remaining hypotheses say yes and others no, weighted by a prior that
+demonstrated yellow chips matter and red ones are supports. The paper's order
+is kept: first a combined placement-and-colour question expected to be "yes"
+(the pattern moved diagonally with the colours swapped), then each yellow chip,
+then one combined "clean" question (pattern moved, doubtful red chips taken
+away, nearby empty cells filled) whose "no" is split into its parts. Boards
+that a known condition already calls a win are never asked. Answers that
+contradict every remaining hypothesis (a mistaken or noisy teacher), and
+surprising "yes" answers (another way to win hiding on the board), are asked
+again with another board; filler chips avoid same-colour blocks and lines so
+that unlearned ways to win rarely hide there.
+
+Whole sessions (pre-win questions, demonstrations, "is there another way to
+win?") are :mod:`c4drake.learn.session`'s.
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from typing import Any, Callable, Iterable, Iterator, Sequence
+
+import numpy as np
+
+from c4drake.game.board import EMPTY, NAME, RED, YELLOW, Board, other
+from c4drake.game.gametree import Branch, GameTree, board_to_branch, is_legal_stacks
+from c4drake.game.rules import Condition, RuleSet, bit
+from c4drake.game.words import LINE_PHRASES, line_name, number_word
+from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, Evaluation, VersionSpace
+
+ALL: tuple[str, ...] = ("p1_count", "p1_translation", "p2_actions", "either_actions", "colour")
+KIND_WORDS = {"p1_count": "which yellow chips are needed", "p1_translation": "where the pattern may be placed",
+              "p2_actions": "which red chips matter", "either_actions": "which empty cells must stay empty",
+              "colour": "whether red wins the same way"}
+
+Cell = tuple[int, int]
+
+
+def cell_words(cells: Iterable[Cell], limit: int = 6) -> str:
+    cells = sorted(cells)
+    words = [f"row {r}, column {c}" for r, c in cells[:limit]]
+    if len(cells) > limit:
+        words.append(f"{len(cells) - limit} more")
+    if len(words) <= 1:
+        return "".join(words)
+    return "; ".join(words[:-1]) + " and " + words[-1]
+
+
+@dataclass
+class Question:
+    """One yes/no question: "Is this (hypothetical) board a win for yellow/red?"
+
+    ``kind`` is the main question type (one of ``ALL``), ``kinds`` every type
+    the board tests at once; ``calls`` are the game-tree manipulations that
+    turn the demonstrated branch into ``branch``, in a person-readable form.
+    """
+
+    kind: str
+    branch: Branch
+    board: Board
+    player: int
+    calls: list[str]
+    text: str
+    change: str
+    kinds: tuple[str, ...] = ()
+    form: tuple = field(default=(), repr=False)
+    evaluation: Evaluation | None = field(default=None, repr=False, compare=False)
+    empty_test: frozenset = field(default=frozenset(), repr=False)
+    at: tuple[int, int] = field(default=(0, 0), repr=False)
+    base: Any = field(default=None, repr=False, compare=False)
+    expected: bool | None = field(default=None, repr=False, compare=False)
+
+
+@dataclass
+class _Layout:
+    """A remembered filler layout: its board and (once needed) its clutter."""
+
+    board: Board
+    clutter: int | None = None
+
+
+@dataclass
+class _Candidate:
+    score: tuple
+    question: Question
+
+
+class ConditionLearner:
+    """Learns one win condition from ``demo`` (a yellow win) by asking questions.
+
+    ``known``: rules already learned; no question board is a win by them, so
+    every answer is about the new condition. ``budget``: the most questions.
+    ``question_types``: the types it may ask (the ablation removes some; a
+    removed type leaves its part of the hypothesis at the most specific
+    reading of the demonstration).
+    """
+
+    def __init__(self, demo: Board, known: RuleSet | None = None, budget: int = 15,
+                 question_types: Sequence[str] = ALL) -> None:
+        unknown = [t for t in question_types if t not in ALL]
+        if unknown:
+            raise ValueError(f"unknown question type {unknown[0]!r} (choose from {', '.join(ALL)})")
+        if demo.count(YELLOW) == 0:
+            raise ValueError("the demonstration has no yellow chip: show me a way for yellow to win")
+        if known is not None and known.conditions and known.is_win(demo, YELLOW):
+            raise ValueError(f"that board is already a win by '{known.winning_condition(demo, YELLOW).name}'; "
+                             "please show me a different way to win")
+        self.demo = demo.copy()
+        self.rows, self.columns = demo.rows, demo.columns
+        self.known = known if known is not None and known.conditions else None
+        self.budget = budget
+        self.types = tuple(question_types)
+        self.tree = GameTree(2, True, self.columns, self.rows)
+        self.demo_branch = board_to_branch(demo, pad=True)
+        self.yellow = demo.chips(YELLOW)
+        self.red = demo.chips(RED)
+        self.vs = VersionSpace(self.yellow, self.red, self.rows, self.columns,
+                               fix_yellow="p1_count" not in self.types, fix_red="p2_actions" not in self.types,
+                               fix_shown="p1_translation" not in self.types, fix_colour="colour" not in self.types)
+        self.empties = self._candidate_empties()
+        self.e_out: set[Cell] = set()
+        self.e_req: set[Cell] = set()
+        self.pools: list[set[Cell]] = []
+        if "either_actions" not in self.types:
+            self.e_req = set(self.empties)
+        self._normalise_empties()
+        self.history: list[tuple[Question, bool]] = []
+        self._h1_log: list[tuple] = []
+        self._joint: list[tuple] = []
+        self._asked_forms: set[tuple[frozenset, frozenset, tuple[int, int] | None]] = set()
+        self.contradictions = 0
+        self._reask: Question | None = None
+        self._recheck_pool: frozenset | None = None
+        self._pending: Question | None = None
+        self._layouts: dict[tuple, _Layout | None] = {}
+        self._composed: dict[tuple, Board | None] = {}
+        self._frames: dict[tuple, tuple[int, int, int, int] | None] = {}
+        self._other_matches: dict[tuple, list[np.ndarray]] = {}
+        self._random: dict[tuple, tuple[random.Random, list[Board | None]]] = {}
+        self._known_wins: dict[tuple[bytes, int], bool] = {}
+        self._legal: dict[tuple, bool] = {}
+        # each cell's bitboard bit (rules.bit), to test known conditions without rules.bitboards
+        self._cell_bits: np.ndarray | None = None
+        if (self.rows + 1) * self.columns <= 63:
+            self._cell_bits = np.array([[1 << bit(r, c, self.rows) for c in range(self.columns)]
+                                        for r in range(self.rows)], dtype=np.int64)
+
+    # -- the candidate empty cells ------------------------------------------------
+    def _candidate_empties(self) -> list[Cell]:
+        """Empty cells of the chips' bounding box grown by one cell left, right and up."""
+        chips = self.demo.chips()
+        r1 = max(r for r, _ in chips) + 1
+        c0, c1 = min(c for _, c in chips) - 1, max(c for _, c in chips) + 1
+        return [(r, c) for r in range(0, min(r1, self.rows - 1) + 1) for c in range(max(c0, 0), min(c1, self.columns - 1) + 1)
+                if self.demo[r, c] == EMPTY]
+
+    @property
+    def e_open(self) -> set[Cell]:
+        return set(self.empties) - self.e_out - self.e_req
+
+    def _normalise_empties(self) -> None:
+        """Resolve pools, and drop cells whose emptiness gravity already implies."""
+        changed = True
+        while changed:
+            changed = False
+            keep = []
+            for pool in self.pools:
+                live = pool - self.e_out
+                if live & self.e_req:
+                    changed = True
+                    continue
+                if len(live) == 1:
+                    self.e_req |= live
+                    changed = True
+                    continue
+                keep.append(pool)
+            self.pools = keep
+            for r, c in list(self.e_open):
+                if any((rr, c) in self.e_req for rr in range(r)):
+                    self.e_out.add((r, c))
+                    changed = True
+
+    # -- board composition ------------------------------------------------------------
+    def _compose(self, assign: dict[Cell, int], keep_clear: Iterable[Cell] = (), variant: int = 0,
+                 soft_clear: Iterable[Cell] = (), player: int = YELLOW,
+                 accept: Callable[[Board], bool] | None = None, tries: int = 0) -> Board | None:
+        """A legal board with ``assign``'s chips (0 = keep empty), supports under them,
+        and filler chips away from them so that the chip counts fit alternating play.
+
+        Supports take the colour of the player not asked about (then alternate,
+        then the other), fillers go low and far from the pattern, and the least
+        cluttered legal result wins; ``keep_clear`` cells stay empty, ``soft_clear``
+        ones only if possible; ``accept`` adds a test (e.g. "clean"), ``tries``
+        random layouts after the fixed ones; ``variant`` mirrors filler choices.
+        Boards that a known condition already calls a win for ``player`` are refused.
+        Without ``accept`` the answer depends on the arguments only, so it is
+        remembered: questions are re-planned after every answer from mostly the same pieces.
+        """
+        keep_clear, soft_clear = list(keep_clear), list(soft_clear)
+        assign_key = tuple(sorted(assign.items()))
+        memo = None
+        if accept is None:
+            memo = (assign_key, frozenset(keep_clear), frozenset(soft_clear), variant, player, tries)
+            if memo in self._composed:
+                board = self._composed[memo]
+                return None if board is None else board.copy()
+        board = self._compose_uncached(assign, assign_key, keep_clear, soft_clear, variant, player, accept, tries)
+        if memo is not None:
+            self._composed[memo] = board
+        return None if board is None else board.copy()
+
+    def _compose_uncached(self, assign: dict[Cell, int], assign_key: tuple, keep_clear: list[Cell],
+                          soft_clear: list[Cell], variant: int, player: int,
+                          accept: Callable[[Board], bool] | None, tries: int) -> Board | None:
+        """``_compose``'s search; the boards it returns are shared, callers copy them."""
+        def good(board: Board | None) -> bool:
+            return board is not None and not self._known_win(board, player) and (accept is None or accept(board))
+
+        for clear in ([keep_clear + soft_clear, keep_clear] if soft_clear else [keep_clear]):
+            clear_key = tuple(sorted(set(clear)))
+            # supports take the colour of the player not asked about, so they add to no pattern of theirs
+            them = RED if player == YELLOW else YELLOW
+            best, best_clutter = None, None
+            for support, most in ((them, 3), (0, 1), (other(them), 1)):
+                for pairs in range(most + 1):
+                    for lead in (False, True):  # yellow moves first, so one extra yellow can help
+                        layout = self._compose_once(assign, assign_key, clear, clear_key, variant, support, pairs, lead)
+                        if layout is not None and good(layout.board):
+                            if layout.clutter is None:
+                                layout.clutter = self._clutter(layout.board, assign)
+                            if layout.clutter == 0:
+                                return layout.board
+                            if best_clutter is None or layout.clutter < best_clutter:
+                                best, best_clutter = layout.board, layout.clutter
+            if best is not None:
+                return best
+        for board in self._random_layouts(assign, assign_key, keep_clear, variant, tries):
+            if good(board):
+                return board
+        return None
+
+    def _random_layouts(self, assign: dict[Cell, int], assign_key: tuple, keep_clear: list[Cell],
+                        variant: int, tries: int) -> Iterator[Board | None]:
+        """Layouts with random supports and fillers, seeded by the request (so sessions
+        replay exactly); the sequence is remembered and extended as more are wanted."""
+        key = (assign_key, frozenset(keep_clear), variant)
+        if key not in self._random:
+            self._random[key] = (random.Random(hash((assign_key, variant)) & 0xFFFFFFFF), [])
+        rng, made = self._random[key]
+        for i in range(tries):
+            if i == len(made):
+                pairs = rng.randint(0, 2)
+                made.append(self._layout(assign, keep_clear, variant, -1, pairs, rng, lead=rng.random() < 0.5))
+            yield made[i]
+
+    def _clutter(self, board: Board, assign: dict[Cell, int]) -> int:
+        """How many same-colour 2x2 blocks and lines of three the filler chips take
+        part in: a person's unlearned ways to win hide in such shapes."""
+        g = board.grid
+        rows, cols = self.rows, self.columns
+        tops = [-1] * cols
+        for (r, c), v in assign.items():
+            if v and r > tops[c]:
+                tops[c] = r
+        count = 0
+        for r, c in board.chips():
+            if (r, c) in assign or r < tops[c]:
+                continue  # the pattern's own chips and their supports are what they must be
+            v = g[r, c]
+            for r0 in (r - 1, r):
+                for c0 in (c - 1, c):
+                    if 0 <= r0 < rows - 1 and 0 <= c0 < cols - 1 and (g[r0:r0 + 2, c0:c0 + 2] == v).all():
+                        count += 1
+            for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+                for k in (-2, -1, 0):
+                    cells = [(r + (k + i) * dr, c + (k + i) * dc) for i in range(3)]
+                    if all(0 <= rr < rows and 0 <= cc < cols and g[rr, cc] == v for rr, cc in cells):
+                        count += 1
+        return count
+
+    def _compose_once(self, assign: dict[Cell, int], assign_key: tuple, keep_clear: list[Cell],
+                      clear_key: tuple, variant: int, support: int, pairs: int, lead: bool) -> _Layout | None:
+        """One fixed layout (see ``_compose``), remembered with what was learned about it."""
+        key = (assign_key, clear_key, variant, support, pairs, lead)
+        if key in self._layouts:
+            return self._layouts[key]
+        board = None
+        if not self._cannot_lay_out(assign, assign_key, keep_clear, clear_key, support, pairs, lead):
+            board = self._layout(assign, keep_clear, variant, support, pairs, None, lead)
+        layout = None if board is None else _Layout(board)
+        self._layouts[key] = layout
+        return layout
+
+    def _cannot_lay_out(self, assign: dict[Cell, int], assign_key: tuple, keep_clear: list[Cell],
+                        clear_key: tuple, support: int, pairs: int, lead: bool) -> bool:
+        """True when ``_layout`` (without random choices) is sure to give None: a chip off the
+        board or over a cell that must stay empty, an extra leading yellow that breaks the
+        chip counts, or more fillers than cells they could reach (a column is closed to
+        fillers from its first cell that must stay clear). Most layouts tried fail, and
+        this tells without placing a chip."""
+        key = (assign_key, clear_key)
+        if key not in self._frames:
+            self._frames[key] = self._frame(assign, keep_clear)
+        frame = self._frames[key]
+        if frame is None:
+            return True
+        ny, nr, supports, room = frame
+        if support == YELLOW:
+            ny += supports
+        elif support == RED:
+            nr += supports
+        else:
+            ny, nr = ny + (supports + 1) // 2, nr + supports // 2
+        yellow_fill = pairs + max(0, nr - ny)
+        red_fill = pairs + max(0, ny - nr - 1)
+        if lead:
+            if ny + yellow_fill != nr + red_fill:
+                return True
+            yellow_fill += 1
+        return yellow_fill + red_fill > room
+
+    def _tops(self, assign: dict[Cell, int]) -> list[int] | None:
+        """Row of the highest chip asked for in each column (-1: none), or None when a
+        cell is off the board: what both the count check and the layout start from."""
+        rows, cols = self.rows, self.columns
+        if any(not (0 <= r < rows and 0 <= c < cols) for r, c in assign):
+            return None
+        tops = [-1] * cols
+        for (r, c), v in assign.items():
+            if v and r > tops[c]:
+                tops[c] = r
+        return tops
+
+    def _frame(self, assign: dict[Cell, int], keep_clear: list[Cell]) -> tuple[int, int, int, int] | None:
+        """(yellow chips, red chips, supports needed, cells fillers can reach) of a request,
+        or None when no layout can hold it."""
+        rows, cols = self.rows, self.columns
+        tops = self._tops(assign)
+        if tops is None:
+            return None
+        supports = 0
+        for c in range(cols):
+            for r in range(tops[c]):
+                v = assign.get((r, c))
+                if v is None:
+                    supports += 1
+                elif v == EMPTY:
+                    return None
+        clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
+        room = 0
+        for c in range(cols):
+            r = tops[c] + 1
+            while r < rows and (r, c) not in clear:
+                r += 1
+            room += r - tops[c] - 1
+        ny = sum(1 for v in assign.values() if v == YELLOW)
+        nr = sum(1 for v in assign.values() if v == RED)
+        return ny, nr, supports, room
+
+    def _layout(self, assign: dict[Cell, int], keep_clear: Iterable[Cell], variant: int,
+                support: int, pairs: int, rng: random.Random | None, lead: bool) -> Board | None:
+        """Supports under the chips, then fillers one by one where they form the fewest
+        blocks and lines of their colour; None when no legal position comes out.
+        Plain lists, not numpy: these boards are tiny and there are thousands of them."""
+        rows, cols = self.rows, self.columns
+        tops = self._tops(assign)
+        if tops is None:
+            return None
+        k = 0
+        stacks: list[list[int]] = []
+        for c in range(cols):
+            stack = []
+            for r in range(tops[c]):
+                v = assign.get((r, c))
+                if v is None:
+                    if support < 0 and rng is not None:
+                        v = rng.choice((YELLOW, RED))
+                    else:
+                        v = support or (YELLOW if k % 2 == 0 else RED)
+                    k += 1
+                elif v == EMPTY:
+                    return None
+                stack.append(v)
+            if tops[c] >= 0:
+                stack.append(assign[(tops[c], c)])
+            stacks.append(stack)
+        ny = sum(st.count(YELLOW) for st in stacks)
+        nr = sum(st.count(RED) for st in stacks)
+        fillers = [YELLOW, RED] * pairs + [YELLOW] * max(0, nr - ny) + [RED] * max(0, ny - nr - 1)
+        if lead:
+            if ny + fillers.count(YELLOW) == nr + fillers.count(RED):
+                fillers.append(YELLOW)
+            else:
+                return None
+        clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
+        busy = {c for _, c in assign} | {c for _, c in clear}
+        near_busy = [3] * cols  # columns from the pattern, capped at 3
+        for b in busy:
+            for c in range(max(0, b - 2), min(cols, b + 3)):
+                near_busy[c] = min(near_busy[c], abs(c - b))
+        far = [-d for d in near_busy]
+        for colour in fillers:
+            best, best_key = None, None
+            for c in range(cols):
+                stack = stacks[c]
+                h = len(stack)
+                if h >= rows or (h, c) in clear:
+                    continue
+                run = 0
+                while run < h and stack[h - 1 - run] == colour:
+                    run += 1
+                if run >= 3:
+                    continue  # never stack four of a colour
+                same = run >= 2
+                # fillers keep away from chips of their colour, so they form no pattern of their own
+                near = 0
+                for cc in (c - 1, c, c + 1):
+                    if 0 <= cc < cols:
+                        beside = stacks[cc]
+                        for rr in (h - 1, h, h + 1):
+                            if 0 <= rr < len(beside) and beside[rr] == colour:
+                                near += 1
+                if rng is not None:
+                    key = (same, near, h + 3 * rng.random(), far[c], c)
+                else:
+                    key = (same, near, h, far[c], c if variant % 2 == 0 else -c)
+                if best_key is None or key < best_key:
+                    best, best_key = c, key
+            if best is None:
+                return None
+            stacks[best].append(colour)
+        key = tuple(tuple(st) for st in stacks)
+        if key not in self._legal:
+            self._legal[key] = is_legal_stacks(key, 150)
+        if not self._legal[key]:
+            return None
+        board = Board(rows, cols)
+        for c, stack in enumerate(stacks):
+            board.grid[:len(stack), c] = stack
+            board.heights[c] = len(stack)
+        return board
+
+    def _sure_grid(self, assign: dict[Cell, int], keep_clear: Iterable[Cell]) -> np.ndarray:
+        """What every layout of ``assign`` has: its chips, and empty cells from the first
+        cell kept clear above a column's chips up (fillers never pass it); 3 = not known."""
+        rows, cols = self.rows, self.columns
+        grid = np.full((rows, cols), 3, dtype=np.int8)
+        tops = [-1] * cols
+        for (r, c), v in assign.items():
+            if v and 0 <= r < rows and 0 <= c < cols:
+                grid[r, c] = v
+                tops[c] = max(tops[c], r)
+        clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
+        for c in range(cols):
+            for r in range(tops[c] + 1, rows):
+                if (r, c) in clear:
+                    grid[r:, c] = EMPTY
+                    break
+        return grid
+
+    def _compose_plain(self, chips: dict[Cell, int]) -> Board:
+        """The chips with supports only (gravity, no turn-order repair): for quick checks."""
+        board = Board(self.rows, self.columns)
+        for c in range(self.columns):
+            top = max((r for (r, cc) in chips if cc == c), default=-1)
+            for r in range(top + 1):
+                board.drop(c, chips.get((r, c), RED))
+        return board
+
+    def _demo_assign(self) -> dict[Cell, int]:
+        return {p: YELLOW for p in self.yellow} | {p: RED for p in self.red}
+
+    def _calls(self, board: Board, shift: int = 0) -> list[str]:
+        """The manipulations that turn the demonstrated branch into ``board``'s, readable."""
+        calls: list[str] = []
+        stacks = [[int(self.demo.grid[r, c]) for r in range(self.demo.heights[c])] for c in range(self.columns)]
+        if shift and all(0 <= c + shift < self.columns for c in range(self.columns) if stacks[c]):
+            for p in (YELLOW, RED):
+                if self.demo.count(p):
+                    calls.append(f"translate({p}, {shift:+d})")
+            moved = [[] for _ in range(self.columns)]
+            for c in range(self.columns):
+                if stacks[c]:
+                    moved[c + shift] = stacks[c]
+            stacks = moved
+        for c in range(self.columns):
+            want = [int(board.grid[r, c]) for r in range(board.heights[c])]
+            have = stacks[c]
+            k = 0
+            while k < min(len(want), len(have)) and want[k] == have[k]:
+                k += 1
+            for v in reversed(have[k:]):
+                calls.append(f"remove_action({c}, {v})")
+            for v in want[k:]:
+                calls.append(f"add_action({c}, {v})")
+        return calls
+
+    def _question(self, kinds: tuple[str, ...], board: Board, player: int, change: str, form: tuple,
+                  shift: int = 0, empty_test: Iterable[Cell] = ()) -> Question:
+        return Question(kind=kinds[0], branch=board_to_branch(board), board=board, player=player,
+                        calls=self._calls(board, shift), text=f"Is this a win for {NAME[player]}?",
+                        change=change, kinds=kinds, form=form, empty_test=frozenset(empty_test))
+
+    # -- evaluation helpers -----------------------------------------------------------
+    def _evaluate(self, board: Board, player: int) -> Evaluation:
+        low = sorted(self.e_req)
+        return self.vs.evaluate(board, player, low, sorted(self.e_open))
+
+    def _known_win(self, board: Board, player: int) -> bool:
+        """Whether a learned condition already calls ``board`` a win (remembered per board)."""
+        if self.known is None:
+            return False
+        key = (board.grid.tobytes(), player)
+        if key not in self._known_wins:
+            if self._cell_bits is None:
+                self._known_wins[key] = self.known.is_win(board, player)
+            else:
+                mine = int(self._cell_bits[board.grid == player].sum())
+                theirs = int(self._cell_bits[board.grid == other(player)].sum())
+                self._known_wins[key] = self.known.wins_bits(mine, theirs, player)
+        return self._known_wins[key]
+
+    # -- candidate questions ---------------------------------------------------------
+    def _live_chips(self) -> dict[Cell, int]:
+        """The demonstrated chips that may still matter (those known not to are left out)."""
+        return {p: (YELLOW if i < len(self.yellow) else RED) for i, p in enumerate(self.vs.cells)
+                if self.vs.bit_status(i) != "out"}
+
+    def _offsets(self, chips: Iterable[Cell], per_kind: int = 3) -> list[tuple[int, int]]:
+        """Translations that keep the chips on the board, nearest first, per direction."""
+        chips = list(chips)
+        rs = [r for r, _ in chips]
+        cs = [c for _, c in chips]
+        out: dict[int, list[tuple[int, int]]] = {0: [], 1: [], 2: []}
+        for dr in range(-min(rs), self.rows - max(rs)):
+            for dc in range(-min(cs), self.columns - max(cs)):
+                if (dr, dc) == (0, 0):
+                    continue
+                kind = 0 if dr == 0 else 1 if dc == 0 else 2
+                out[kind].append((dr, dc))
+        chosen = []
+        for kind in out:
+            out[kind].sort(key=lambda t: (abs(t[0]) + abs(t[1]), t[0] < 0, abs(t[1]), t[1] < 0))
+            chosen += out[kind][:per_kind]
+        return chosen
+
+    def _translation_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
+        parts = self.vs.open_parts()
+        can_t = "p1_translation" in self.types and parts["T"]
+        can_w = "colour" in self.types and parts["W"]
+        if not (can_t or can_w):
+            return
+        live = self._live_chips()
+        ny = len(self.yellow)
+        # also the pattern without the red chips still in doubt: moving it where they would
+        # fall off the board (or need other supports) asks about them at the same time
+        sure = {p: v for p, v in live.items()
+                if v == YELLOW or self.vs.bit_status(ny + self.red.index(p)) == "in"}
+        plans = [(live, (0, 0))] if can_w else []
+        if can_t:
+            plans += [(live, t) for t in self._offsets(live)]
+            if len(sure) < len(live):
+                plans += [(sure, t) for t in self._offsets(sure) if t not in self._offsets(live)]
+        def moved(cells: Iterable[Cell], dr: int, dc: int) -> list[Cell]:
+            return [(r + dr, c + dc) for r, c in cells if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
+
+        for chips, (dr, dc) in plans:
+            for swap in ((False, True) if can_w else (False,)):
+                if (dr, dc) == (0, 0) and not swap:
+                    continue
+                assign = {}
+                for (r, c), v in chips.items():
+                    assign[(r + dr, c + dc)] = other(v) if swap else v
+                # the open empty cells travel with the pattern and stay empty, so that the
+                # answer says where the pattern may go whatever those cells turn out to need
+                if len(moved(self.e_open, dr, dc)) < len(self.e_open):
+                    continue
+                clear = moved(self.e_req, dr, dc) + moved(self.e_open, dr, dc)
+                if (dr, dc) != (0, 0):
+                    clear += [p for p in self.yellow if p not in assign]
+                board = self._compose(assign, clear, variant, player=RED if swap else YELLOW)
+                if board is None:
+                    continue
+                kinds: tuple[str, ...] = ()
+                words = []
+                if (dr, dc) != (0, 0):
+                    kinds += ("p1_translation",)
+                    what = "the whole pattern" if len(chips) == len(live) else "the pattern without its doubtful red chips"
+                    words.append(f"I moved {what} " + shift_words(dr, dc))
+                if swap:
+                    kinds += ("colour",)
+                    words.append("I swapped the colours (red now has yellow's chips)")
+                yield self._question(kinds, board, RED if swap else YELLOW, " and ".join(words),
+                                     ("shift", dr == 0, dc == 0, swap), shift=dc if dr == 0 else 0), variant
+
+    def _count_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
+        """One yellow chip changed into red. When asking again (after a surprising answer)
+        and the pattern is known to go anywhere, the same change on a moved copy, so the
+        rest of the board (and any other way to win on it) differs."""
+        if "p1_count" not in self.types:
+            return
+        offsets = [(0, 0)]
+        if self._reask is not None and self._reask.kind == "p1_count":
+            alive_t = self.vs.alive.any(axis=(1, 2))
+            if alive_t[ANY] and alive_t.sum() == 1:
+                offsets += self._offsets(self._live_chips(), per_kind=2)
+        for i, p in enumerate(self.yellow):
+            if self.vs.bit_status(i) != "open":
+                continue
+            for dr, dc in offsets:
+                assign = {(r + dr, c + dc): v for (r, c), v in self._demo_assign().items()}
+                assign[(p[0] + dr, p[1] + dc)] = RED
+                moved = [(r + dr, c + dc) for r, c in self.empties
+                         if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
+                req = [(r + dr, c + dc) for r, c in self.e_req]
+                if any(not (0 <= r < self.rows and 0 <= c < self.columns) for r, c in assign) or len(req) < len(self.e_req):
+                    continue
+                opened = [q for q in moved if (q[0] - dr, q[1] - dc) in self.e_open]
+                board = self._compose(assign, req, variant, soft_clear=opened)
+                if board is not None:
+                    where = "" if (dr, dc) == (0, 0) else " (on a copy moved " + shift_words(dr, dc) + ")"
+                    yield self._question(("p1_count",), board, YELLOW,
+                                         f"I changed the yellow chip at {cell_words([p])} into a red one{where}",
+                                         ("count", p)), variant
+
+    def _red_candidates(self, variant: int) -> Iterable[tuple[Question, int]]:
+        """Red chips taken away (or turned yellow under other chips): all the doubtful ones,
+        else two halves that can both be asked (so a "yes" to one leaves an askable rest)."""
+        if "p2_actions" not in self.types:
+            return
+        ny = len(self.yellow)
+        open_red = [p for i, p in enumerate(self.red) if self.vs.bit_status(ny + i) == "open"]
+        if not open_red:
+            return
+        built: dict[tuple, Question | None] = {}
+
+        def build(group: Sequence[Cell]) -> Question | None:
+            key = tuple(sorted(group))
+            if key not in built:
+                assign = self._demo_assign()
+                removed, turned = self._red_change(assign, group)
+                board = self._compose(assign, sorted(self.e_req), variant, soft_clear=sorted(self.e_open))
+                q = None
+                if board is not None:
+                    words = []
+                    if removed:
+                        words.append(f"I took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
+                    if turned:
+                        words.append(f"I changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
+                    q = self._question(("p2_actions",), board, YELLOW, " and ".join(words), ("red", key))
+                built[key] = q
+            return built[key]
+
+        whole = build(open_red)
+        if whole is not None:
+            yield whole, variant
+        if len(open_red) < 2:
+            return
+        half = (len(open_red) + 1) // 2
+        splits = [(open_red[:half], open_red[half:]), (open_red[::2], open_red[1::2]),
+                  ([p for p in open_red if p[1] % 2 == 0], [p for p in open_red if p[1] % 2]),
+                  ([p for p in open_red if p[0] % 2 == 0], [p for p in open_red if p[0] % 2])]
+        usable = [(a, b) for a, b in splits if a and b]
+        both = [(a, b) for a, b in usable if build(a) is not None and build(b) is not None]
+        for a, b in (both[:1] or usable):
+            for part in (a, b):
+                q = build(part)
+                if q is not None:
+                    yield q, variant
+        if not both and len(open_red) > 2:
+            for p in open_red:
+                q = build([p])
+                if q is not None:
+                    yield q, variant
+
+    def _empty_tests(self) -> list[frozenset]:
+        """Sets of open empty cells to fill, largest first: everything (expected yes), else
+        halves and quarters of it; when a "no" left a pool, halves of the smallest pool."""
+        if "either_actions" not in self.types or not self.e_open:
+            return []
+        if self._recheck_pool is not None:
+            return [self._recheck_pool]
+        pools = sorted((p - self.e_out for p in self.pools), key=len)
+        cells = sorted(pools[0] if pools else self.e_open)
+        tests = [] if pools else [frozenset(cells)]
+        for parts in (2, 4, len(cells)):
+            size = -(-len(cells) // parts)
+            for k in range(0, len(cells), size):
+                chunk = frozenset(cells[k:k + size])
+                if chunk not in tests and len(chunk) < len(cells):
+                    tests.append(chunk)
+        return tests
+
+    def _fill_colours(self, fill: set[Cell], v: int) -> dict[Cell, int]:
+        """Colours for the filled cells: all red, all yellow, by row or column parity, or
+        chosen to balance the chip counts (alternating up each column)."""
+        if v < 4:
+            return {(r, c): (RED, YELLOW, RED if r % 2 == 0 else YELLOW, RED if c % 2 == 0 else YELLOW)[v]
+                    for r, c in fill}
+        ny, nr = len(self.yellow), len(self.red)
+        out = {}
+        for r, c in sorted(fill, key=lambda p: (p[1], p[0])):
+            below = out.get((r - 1, c), self.demo[r - 1, c] if r > 0 else 0)
+            colour = YELLOW if ny <= nr else RED
+            if below == colour and v == 5:
+                colour = other(colour)
+            out[(r, c)] = colour
+            ny, nr = ny + (colour == YELLOW), nr + (colour == RED)
+        return out
+
+    def _red_change(self, assign: dict[Cell, int], reds: Iterable[Cell]) -> tuple[list[Cell], list[Cell]]:
+        """Take away the given red chips (or turn them yellow where chips rest on them)."""
+        removed, turned = [], []
+        for r, c in sorted(reds, reverse=True):
+            above = any(assign.get((rr, c), EMPTY) != EMPTY for rr in range(r + 1, self.rows))
+            if above:
+                assign[(r, c)] = YELLOW
+                turned.append((r, c))
+            else:
+                assign[(r, c)] = EMPTY
+                removed.append((r, c))
+        return removed, turned
+
+    def _clean_plans(self) -> list[tuple[int, frozenset, list[Cell], tuple[int, int], set[Cell]]]:
+        """The combined "clean" questions worth building, in the order they are tried:
+        (parts, cells filled, red chips taken away, offset, cells filled with gravity).
+        ``parts`` (how many question types the board tests at once) ranks them first."""
+        tests = self._empty_tests() or [frozenset()]
+        ny = len(self.yellow)
+        open_red = [p for i, p in enumerate(self.red) if self.vs.bit_status(ny + i) == "open"] \
+            if "p2_actions" in self.types else []
+        chips = self._live_chips()
+        offsets = [(0, 0)]
+        if "p1_translation" in self.types and self.vs.open_parts()["T"]:
+            by_kind: dict[int, tuple[int, int]] = {}
+            for t in self._offsets(chips, per_kind=1):
+                by_kind.setdefault(0 if t[0] == 0 else 1 if t[1] == 0 else 2, t)
+            offsets = [by_kind[k] for k in (2, 1, 0) if k in by_kind] + offsets
+        # a hypothesis that matches inside the pattern itself spoils every such board: skip
+        _, inside = self.vs.evaluate_at(self._compose_plain(chips), YELLOW, sorted(self.e_req), (0, 0))
+        if (inside[:, None, :] & self.vs.alive).any():
+            return []
+        plans = []
+        for x in tests[:3]:
+            for reds in ([open_red, []] if open_red else [[]]):
+                for dr, dc in offsets:
+                    if not x and not reds and (dr, dc) == (0, 0):
+                        continue
+                    fill = set(x)
+                    for r, c in list(fill):  # gravity: open cells under a filled cell are filled too
+                        for rr in range(r):
+                            if (rr, c) in self.e_open:
+                                fill.add((rr, c))
+                    if any((rr, c) in self.e_req for r, c in fill for rr in range(r)):
+                        continue
+                    xs = frozenset(fill)
+                    if any(not (0 <= r + dr < self.rows and 0 <= c + dc < self.columns)
+                           for r, c in set(self.e_req) | self.e_open):
+                        continue
+                    if any(xs >= fx and frozenset(reds) >= fr and (fo is None or fo == (dr, dc) or (dr, dc) != (0, 0))
+                           for fx, fr, fo in self._asked_forms):
+                        continue  # holds a combination already answered "no" (only unmoved it may be tried again)
+                    parts = int(bool(x)) + int((dr, dc) != (0, 0)) + int(bool(reds))
+                    plans.append((parts, xs, reds, (dr, dc), fill))
+        return plans
+
+    def _clean_question(self, xs: frozenset, reds: list[Cell], at: tuple[int, int], fill: set[Cell]) -> Question | None:
+        """A clean board for one plan: the pattern (maybe moved, maybe without the red chips
+        still in doubt) with the cells ``fill`` filled, on a board where no remaining
+        hypothesis can match anywhere else. The answer is then "the pattern holds where
+        I put it" AND "none of the filled cells had to stay empty"."""
+        dr, dc = at
+        chips = self._live_chips()
+        e_req = tuple(sorted(self.e_req))
+        alive_sets = self.vs.alive_sets()
+
+        def clean(b: Board | np.ndarray) -> bool:
+            """No alive hypothesis matches elsewhere (on a sure grid: in every layout)."""
+            grid = b.grid if isinstance(b, Board) else b
+            key = (grid.tobytes(), e_req, at)
+            if key not in self._other_matches:
+                self._other_matches[key] = self.vs.other_matches(grid, YELLOW, list(e_req), at)
+            return not self.vs.spoiled(self._other_matches[key], alive_sets)
+
+        for v in ((4, 5, 0, 1, 2, 3) if fill else (0,)):
+            base = dict(chips)
+            removed, turned = self._red_change(base, reds)
+            base |= self._fill_colours(fill, v) if fill else {}
+            assign = {(r + dr, c + dc): val for (r, c), val in base.items()}
+            clear = [(r + dr, c + dc) for r, c in (self.e_open - fill) | self.e_req]
+            if (dr, dc) != (0, 0):
+                clear += [p for p in self.yellow if p not in assign]
+            if not clean(self._sure_grid(assign, clear)):
+                continue  # the fixed cells alone already match elsewhere: no layout can be clean
+            board = self._compose(assign, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
+            if board is None:
+                continue
+            kinds: list[str] = []
+            words = []
+            if (dr, dc) != (0, 0):
+                kinds.append("p1_translation")
+                words.append("moved the whole pattern " + shift_words(dr, dc))
+            if removed or turned:
+                kinds.append("p2_actions")
+            if removed:
+                words.append(f"took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
+            if turned:
+                words.append(f"changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
+            if fill:
+                kinds.insert(0, "either_actions")
+                words.append(f"dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}"
+                             + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
+            text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
+            q = self._question(tuple(kinds), board, YELLOW, text, ("clean", xs, tuple(reds), (dr, dc)),
+                               shift=dc if dr == 0 else 0, empty_test=xs)
+            q.at = (dr, dc)
+            return q
+        return None
+
+    def _candidates(self) -> list[_Candidate]:
+        """The questions that split the version space, scored by how evenly they split the
+        (prior-weighted) hypotheses; a re-ask prefers the same question in another form.
+
+        Clean combined questions rank before every other kind except in a re-ask, so the
+        other kinds are only built when no clean one splits (and a re-ask builds clean
+        ones only when nothing else splits): the same question wins, for less work.
+        """
+        if self._reask is None:
+            return self._clean_scored() or self._plain_scored()
+        return self._plain_scored() or self._clean_scored()
+
+    def _plain_scored(self) -> list[_Candidate]:
+        """Translation/colour, red-chip and yellow-count questions, in the paper's order."""
+        out: list[_Candidate] = []
+        alive = self.vs.alive
+        total = self.vs.mass(alive)
+        variants = (0, 1) if self._reask is not None else (0,)
+        order = 0
+        ymask = 0
+        for i in range(len(self.yellow)):
+            if self.vs.bit_status(i) != "out":
+                ymask |= 1 << i
+        full_yellow = alive & ((self.vs.S & ymask) == ymask)[None, None, :]
+        guess = self.vs.pick(general=True)
+        for variant in variants:
+            for gen in (self._translation_candidates, self._red_candidates, self._count_candidates):
+                for q, _ in gen(variant):
+                    order += 1
+                    if self._known_win(q.board, q.player):
+                        continue
+                    ev = self._evaluate(q.board, q.player)
+                    # read as if the open empty cells do not matter (the prior); every answer is
+                    # read again whenever the empty cells' group tests settle more of them
+                    gone_if_yes = alive & ~ev.low
+                    gone_if_no = alive & ev.low
+                    if not gone_if_yes.any() or not gone_if_no.any():
+                        continue
+                    q.evaluation = ev
+                    q.expected = bool(ev.low[guess])
+                    chips = q.board.count(YELLOW) + q.board.count(RED)
+                    split = min(self.vs.mass(gone_if_yes), self.vs.mass(gone_if_no)) / total
+                    if self._reask is not None:
+                        same = q.form == self._reask.form and q.board != self._reask.board
+                        klass = 0 if same else 1
+                    elif split < 0.02:
+                        klass = 4
+                    else:  # the paper's order: P1 (placement and colour, then count), P2, either
+                        klass = {"p1_translation": 1, "colour": 1, "p1_count": 2}.get(q.kind, 3)
+                        if klass == 1 and not ((full_yellow & gone_if_yes).any() and (full_yellow & gone_if_no).any()):
+                            klass = 3  # it only settles placements of part of the pattern: count first
+                    out.append(_Candidate((klass, -round(split, 9), chips, order), q))
+        return out
+
+    def _clean_scored(self) -> list[_Candidate]:
+        """Clean combined questions, the most parts and the likeliest "no" (most to learn) first.
+
+        The number of parts is known before a board is built, so plans with fewer parts
+        are only built when none with more gives a question that splits: the same
+        question wins as when all are built."""
+        alive = self.vs.alive
+        total = self.vs.mass(alive)
+        e_req = sorted(self.e_req)
+        plans = self._clean_plans()
+        for level in sorted({plan[0] for plan in plans}, reverse=True):
+            out: list[_Candidate] = []
+            for order, (parts, x, reds, at, fill) in enumerate(plans):
+                if parts != level:
+                    continue
+                q = self._clean_question(x, reds, at, fill)
+                if q is None:
+                    continue
+                ans, _ = self.vs.evaluate_at(q.board, YELLOW, e_req, at)
+                base_no = alive & ~ans
+                if base_no.any():
+                    if not (alive & ans).any():
+                        continue
+                    gain = self.vs.mass(base_no) / total
+                elif x and self._empty_splits(x):
+                    gain = 0.0
+                else:
+                    continue
+                p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.e_open)
+                if self.pools or self._recheck_pool is not None:
+                    p_no = 0.5
+                assert parts == int(bool(x)) + int(at != (0, 0)) + int("p2_actions" in q.kinds)
+                q.base = ans
+                out.append(_Candidate((0, -parts, -round(gain + p_no, 9), order), q))
+            if out:
+                return out
+        return []
+
+    def _empty_splits(self, x: frozenset) -> bool:
+        if not (x & self.e_open):
+            return False
+        return all((p - self.e_out - x) for p in self.pools) or self._recheck_pool is not None
+
+    # -- the session ---------------------------------------------------------------------
+    def next_question(self) -> Question | None:
+        """The next question to ask, or None when done (or the budget is spent)."""
+        if self._pending is not None:
+            return self._pending
+        if len(self.history) >= self.budget:
+            return None
+        cands = self._candidates()
+        if not cands and self._reask is not None:
+            self._reask = None
+            cands = self._candidates()
+        if not cands:
+            return None
+        best = min(cands, key=lambda c: c.score)
+        self._pending = best.question
+        return best.question
+
+    def answer(self, question: Question, yes: bool) -> None:
+        """Record the person's answer to ``question`` (the one next_question gave)."""
+        if question is not self._pending:
+            raise ValueError("answer() must be given the question next_question() returned")
+        self._pending = None
+        yes = bool(yes)
+        self.history.append((question, yes))
+        before = self.vs.min_miss()
+        if question.form and question.form[0] == "clean":
+            x = question.empty_test
+            base = question.base
+            pure_empty = not (self.vs.alive & ~base).any()
+            self._h1_log.append(("clean", question.board, question.player, question.at, x, yes))
+            if yes:
+                self._answer_empty_state(x, True)
+            elif pure_empty and x:
+                self._answer_empty_state(x, False)
+            elif x:
+                self._joint.append(self._h1_log[-1])  # "no": the pattern failed, or a filled cell mattered
+                # where the placement is settled a "no" holds for every offset, else only for this one
+                settled = int(self.vs.alive.any(axis=(1, 2)).sum()) == 1
+                self._asked_forms.add((question.form[1], frozenset(question.form[2]), None if settled else question.at))
+            self._recompute()
+            self._resolve_joint()
+        else:
+            self._h1_log.append(("plain", question.board, question.player, (0, 0), frozenset(), yes))
+            self._record(self._h1_log[-1])
+        reasked = self._reask is not None
+        self._reask = None
+        if yes and question.expected is False and not reasked:
+            # a surprising "yes" may come from another way to win on that board: check it
+            self._reask = question
+        if self.vs.min_miss() > before:
+            # this answer contradicts every remaining hypothesis: ask it again another way
+            self.contradictions += 1
+            self._reask = question
+
+    def _record(self, entry: tuple) -> None:
+        """Count an answer against the hypotheses it contradicts, reading the empty cells
+        as currently known (required ones must be empty, open ones are taken not to matter)."""
+        kind, board, player, at, x, yes = entry
+        if kind == "plain":
+            ev = self._evaluate(board, player)
+            self.vs.miss += ~ev.low if yes else ev.low
+            return
+        ans, _ = self.vs.evaluate_at(board, player, sorted(self.e_req), at)
+        if yes:
+            self.vs.miss += ~ans
+        elif not (x - self.e_out):
+            self.vs.miss += ans  # the filled cells are known not to matter: the pattern itself failed
+
+    def _resolve_joint(self) -> None:
+        """A combined "no" whose pattern part is now known to hold blames the filled cells."""
+        changed = True
+        while changed:
+            changed = False
+            for entry in list(self._joint):
+                _, board, player, at, x, _ = entry
+                if not (x - self.e_out):
+                    self._joint.remove(entry)  # _record now counts it against the pattern
+                    continue
+                ans, _ = self.vs.evaluate_at(board, player, sorted(self.e_req), at)
+                if not (self.vs.alive & ~ans).any():
+                    self._joint.remove(entry)
+                    self._answer_empty_state(x, False)
+                    self._recompute()
+                    changed = True
+
+    def _recompute(self) -> None:
+        """Re-read every earlier answer now that more empty cells are settled."""
+        self.vs.miss[:] = 0
+        for entry in self._h1_log:
+            self._record(entry)
+
+    def _answer_empty_state(self, x: frozenset, yes: bool) -> None:
+        if self._recheck_pool is not None:
+            pool = self._recheck_pool
+            self._recheck_pool = None
+            if yes:
+                return  # the earlier "no" was the odd one out
+            self.e_out -= pool
+            self.pools.append(set(pool))
+            self._normalise_empties()
+            return
+        if yes:
+            self.e_out |= x & self.e_open
+            for pool in self.pools:
+                if not (pool - self.e_out) and not (pool & self.e_req):
+                    self.contradictions += 1
+                    self._recheck_pool = frozenset(pool)
+                    self.pools.remove(pool)
+                    break
+        else:
+            self.pools.append(set(x & self.e_open))
+        self._normalise_empties()
+
+    # -- results ----------------------------------------------------------------------------
+    def _hypothesis(self) -> tuple[int, int, int]:
+        return self.vs.pick(general=False)
+
+    def _result_cells(self) -> tuple[list[tuple[int, int, str]], Cell]:
+        t, w, s = self._hypothesis()
+        chips = [(p, "own" if i < len(self.yellow) else "other")
+                 for i, p in enumerate(self.vs.cells) if (s >> i) & 1]
+        empties = sorted(self.e_req | self.e_open)
+        empty_set = set(empties)
+        empties = [p for p in empties if (p[0] - 1, p[1]) not in empty_set]  # gravity implies the rest
+        anchor = min(p for p, kind in chips if kind == "own")
+        cells = [(r - anchor[0], c - anchor[1], kind) for (r, c), kind in chips]
+        cells += [(r - anchor[0], c - anchor[1], "empty") for r, c in empties]
+        return cells, anchor
+
+    def result(self) -> Condition:
+        """The most specific condition consistent with every answer so far."""
+        t, w, _ = self._hypothesis()
+        cells, (ar, ac) = self._result_cells()
+        if t == ANY:
+            anchors: Any = "any"
+        elif t == SHOWN:
+            anchors = ((ar, ac),)
+        elif t == ROW:
+            anchors = tuple((ar, c) for c in range(self.columns))
+        else:
+            anchors = tuple((r, ac) for r in range(self.rows))
+        winners = (YELLOW, RED) if w == BOTH else (YELLOW,)
+        name = shape_name(cells)
+        extra = {"description": self.describe(), "questions": len(self.history),
+                 "learned_from": self.demo.to_text()}
+        return Condition(name, tuple(cells), anchors, winners, extra)
+
+    def describe(self) -> str:
+        """The condition in words, e.g. "four yellow chips in a column, anywhere; red wins the same way"."""
+        t, w, _ = self._hypothesis()
+        cells, (ar, ac) = self._result_cells()
+        own = [(dr, dc) for dr, dc, k in cells if k == "own"]
+        oth = [(dr, dc) for dr, dc, k in cells if k == "other"]
+        emp = [(dr, dc) for dr, dc, k in cells if k == "empty"]
+        shape = line_shape(own) if not oth else None
+        if shape:
+            what = f"{number_word(len(own))} yellow chip{'s' if len(own) > 1 else ''} {shape}"
+        else:
+            what = (f"{number_word(len(own))} yellow and {number_word(len(oth))} red chip"
+                    f"{'s' if len(own) + len(oth) > 1 else ''} in the pattern shown"
+                    if oth else f"{number_word(len(own))} yellow chips in the pattern shown")
+        if emp:
+            what += f", with {number_word(len(emp))} empty cell{'s' if len(emp) > 1 else ''} beside them"
+        where = {ANY: "anywhere", SHOWN: f"only where shown (from row {ar}, column {ac})",
+                 ROW: f"anywhere along row {ar}", COLUMN: f"anywhere along column {ac}"}[t]
+        who = "red wins the same way" if w == BOTH else "only yellow wins this way"
+        return f"{what}, {where}; {who}"
+
+    def example_board(self) -> Board:
+        """A legal board that the learned condition calls a yellow win (the pattern where shown)."""
+        cells, (ar, ac) = self._result_cells()
+        assign = {}
+        for dr, dc, kind in cells:
+            assign[(ar + dr, ac + dc)] = {"own": YELLOW, "other": RED, "empty": EMPTY}[kind]
+        for variant in range(4):
+            board = self._compose(assign, (), variant)
+            if board is not None and not self._known_win(board, YELLOW):
+                return board
+        return self.demo.copy()
+
+    def unconfirmed(self) -> list[str]:
+        """What the questions did not settle (the most specific reading was kept)."""
+        out = []
+        for i, p in enumerate(self.vs.cells):
+            if self.vs.bit_status(i) == "open":
+                colour = "yellow" if i < len(self.yellow) else "red"
+                out.append(f"whether the {colour} chip at {cell_words([p])} matters")
+        parts = self.vs.open_parts()
+        if parts["T"]:
+            out.append("where the pattern may be placed")
+        if parts["W"]:
+            out.append("whether red wins the same way")
+        if self.e_open and "either_actions" in self.types:
+            out.append(f"whether the empty cells at {cell_words(self.e_open)} must stay empty")
+        return out
+
+
+def shift_words(dr: int, dc: int) -> str:
+    parts = []
+    if dc:
+        parts.append(f"{abs(dc)} column{'s' if abs(dc) > 1 else ''} to the {'right' if dc > 0 else 'left'}")
+    if dr:
+        parts.append(f"{abs(dr)} row{'s' if abs(dr) > 1 else ''} {'up' if dr > 0 else 'down'}")
+    return " and ".join(parts)
+
+
+def line_shape(own: list[Cell]) -> str | None:
+    """'in a row' / 'in a column' / 'on a diagonal' / 'on an anti-diagonal' for evenly spaced lines."""
+    if len(own) < 2:
+        return "alone" if own else None
+    name = line_name(own)
+    return LINE_PHRASES[name] if name else None
+
+
+def shape_name(cells: Sequence[tuple[int, int, str]]) -> str:
+    own = [(dr, dc) for dr, dc, k in cells if k == "own"]
+    if len(own) == len(cells):
+        return line_name(own) or "pattern"
+    return "pattern"
+
+
+__all__ = ["ALL", "Question", "ConditionLearner"]

@@ -1,0 +1,119 @@
+"""The engine's exact values, plies and best moves against a plain reference search.
+
+Positions come from random play on small boards (5 x 4, 6 x 5, 4 x 5) and from
+standard 6 x 7 games close to their end, for the standard rules and for
+variants with an ``other`` cell, an explicit anchor list, an ``empty`` cell and
+a one-sided winner list.
+"""
+from __future__ import annotations
+
+import pytest
+
+from c4drake.game.board import YELLOW, Board, other
+from c4drake.search.engine import Engine
+from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant
+
+CASES = [(name, 5, 4, 8, 7) for name in VARIANTS] + [
+    ("standard", 6, 5, 6, 14), ("capped", 6, 5, 5, 14), ("corners", 4, 5, 6, 6), ("gap", 6, 5, 5, 14),
+    ("standard", 6, 7, 8, 30)]
+
+
+@pytest.mark.parametrize("name,rows,columns,count,played", CASES)
+def test_exact_values_match_reference(name, rows, columns, count, played):
+    rules = variant(name, rows, columns)
+    engine = Engine(rules)
+    for board, player in random_positions(rules, count, played, len(name) * 100 + rows * 10 + columns):
+        analysis = engine.solve(board, player, time_limit=60)
+        assert analysis.exact
+        got = (analysis.value, analysis.plies, analysis.best_moves)
+        assert got == reference_solve(rules, board, player), (name, board.history, player)
+
+
+def test_pure_kernel_agrees_with_compiled_kernel():
+    rules = variant("capped", 5, 4)
+    fast, slow = Engine(rules), Engine(rules, pure=True)
+    assert slow.pure
+    for board, player in random_positions(rules, 5, 8, 3):
+        a, b = fast.solve(board, player, 60), slow.solve(board, player, 60)
+        assert (a.value, a.plies, a.best_moves) == (b.value, b.plies, b.best_moves)
+
+
+def test_boards_too_big_for_one_word_use_the_pure_kernel():
+    rules = variant("standard", 8, 8)  # 8 * 9 = 72 bits
+    engine = Engine(rules)
+    assert engine.pure
+    board, player = random_positions(rules, 1, 54, 5)[0]
+    analysis = engine.solve(board, player, 60)
+    assert (analysis.value, analysis.plies, analysis.best_moves) == reference_solve(rules, board, player)
+    assert engine.choose(rules.new_board(), YELLOW, level=3).column in range(8)
+
+
+def _plain_depth2(engine: Engine, board: Board, player: int) -> dict[int, int]:
+    """Depth-2 minimax with the engine's leaf heuristic and nothing else: the paper's robot."""
+    rules, k, T = engine.rules, engine.k, engine.T_paper
+    from c4drake.game.rules import bitboards
+    from c4drake.search.engine import SCALE
+
+    cells = rules.rows * rules.columns
+
+    def leaf(b: Board, p: int) -> int:
+        y, r = bitboards(b)
+        mine, theirs = (y, r) if p == YELLOW else (r, y)
+        return int(k.evaluate(T, mine, theirs, 0 if p == YELLOW else 1))
+
+    def after(b: Board, p: int, depth: int) -> int:
+        """Value for p, who just moved, of the position on b."""
+        n = sum(b.heights)
+        res = rules.outcome_after_move(b)
+        if res == p:
+            return SCALE * (cells + 1 - n)
+        if res == other(p):
+            return -SCALE * (cells + 1 - n)
+        if res == 0:
+            return 0
+        if depth == 0:
+            return -leaf(b, other(p))
+        best = None
+        for c in b.legal_moves():
+            b.drop(c, other(p))
+            v = after(b, other(p), depth - 1)
+            b.undo()
+            best = v if best is None else max(best, v)
+        return -best
+
+    vals = {}
+    for c in board.legal_moves():
+        board.drop(c, player)
+        vals[c] = after(board, player, 1)
+        board.undo()
+    return vals
+
+
+@pytest.mark.parametrize("name", ["standard", "capped", "gap"])
+def test_paper_level_is_plain_depth_two_minimax(name):
+    rules = variant(name)
+    engine = Engine(rules)
+    for board, player in random_positions(rules, 8, 10, 11):
+        vals = _plain_depth2(engine, board.copy(), player)
+        top = max(vals.values())
+        choice = engine.choose(board, player, level="paper")
+        assert choice.score == top
+        assert sorted(choice.best_moves) == sorted(c for c, v in vals.items() if v == top)
+        assert choice.column in choice.best_moves
+
+
+@pytest.mark.parametrize("name", ["standard", "capped", "gap"])
+def test_perfect_keeps_the_value_of_the_position(name):
+    rules = variant(name, 5, 4)
+    engine = Engine(rules)
+    for board, player in random_positions(rules, 8, 6, 21):
+        value, _, _ = reference_solve(rules, board, player)
+        choice = engine.choose(board, player, level="perfect", time_limit=5)
+        assert choice.exact and choice.value == value
+        if value >= 0:  # a win or draw must survive the move
+            board.drop(choice.column, player)
+            res = rules.outcome_after_move(board)
+            after = {None: None, 0: 0}.get(res, 1 if res == player else -1)
+            if after is None:
+                after = -reference_solve(rules, board, other(player))[0]
+            assert after == value, (name, board.history)

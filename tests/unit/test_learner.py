@@ -1,0 +1,350 @@
+"""The active learner against the simulated teacher: exact rules, few questions, legal boards.
+
+Agreement is checked by meaning (``c4drake.experiments.agreement``): both players'
+win tests on random, planted and one-chip-off boards, and in random games.
+"""
+from __future__ import annotations
+
+import json
+import random
+import subprocess
+import sys
+from statistics import mean
+
+import pytest
+
+from c4drake.experiments.agreement import agreement
+from c4drake.experiments.variants import random_pattern
+from c4drake.game.board import RED, YELLOW, Board
+from c4drake.game.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position
+from c4drake.game.rules import Condition, RuleSet, standard
+from c4drake.learn.learner import ALL, ConditionLearner, Question
+from c4drake.learn.session import learn_condition, teach
+from c4drake.learn.teacher import SimulatedTeacher, same_meaning
+
+ROW4 = ((0, 0, "own"), (0, 1, "own"), (0, 2, "own"), (0, 3, "own"))
+SQUARE = ((0, 0, "own"), (0, 1, "own"), (1, 0, "own"), (1, 1, "own"))
+VARIANTS = {
+    "only on one row": RuleSet([Condition("bottom-row", ROW4, tuple((0, c) for c in range(7)))]),
+    "only in one column": RuleSet([Condition("col3", ((0, 0, "own"), (1, 0, "own"), (2, 0, "own")),
+                                             tuple((r, 3) for r in range(6)))]),
+    "only where shown": RuleSet([Condition("corner", SQUARE, ((0, 0),))]),
+    "needs red chips": RuleSet([Condition("yrry", ((0, 0, "own"), (0, 1, "other"), (0, 2, "other"), (0, 3, "own")))]),
+    "needs an empty cell": RuleSet([Condition("capped", ((0, 0, "own"), (1, 0, "own"), (2, 0, "own"), (3, 0, "empty")))]),
+    "needs an empty gap": RuleSet([Condition("gap", ((0, 0, "own"), (0, 1, "own"), (0, 2, "empty"), (0, 3, "own")))]),
+    "only yellow wins": RuleSet([Condition("y-diag3", ((0, 0, "own"), (1, 1, "own"), (2, 2, "own")), "any", (YELLOW,))]),
+    "shown, with a red chip": RuleSet([Condition("yr", ((0, 0, "own"), (0, 1, "other"), (1, 0, "own")), ((0, 2),))]),
+}
+
+
+def _learn(truth: RuleSet, seed: int = 0, **kw) -> tuple[RuleSet, dict]:
+    return teach(SimulatedTeacher(truth, seed=seed), **kw)
+
+
+@pytest.fixture(scope="module")
+def standard_alone() -> dict[str, list[tuple[RuleSet, dict]]]:
+    """Each standard condition taught alone, from the teacher's demonstrations for seeds 0-2."""
+    return {c.name: [_learn(RuleSet([c]), s) for s in range(3)] for c in standard().conditions}
+
+
+def test_standard_conditions_are_learned_exactly(standard_alone) -> None:
+    for cond in standard().conditions:
+        for learned, report in standard_alone[cond.name][:1]:
+            assert len(learned.conditions) == 1 and report["rejected"] == 0
+            assert same_meaning(learned.conditions[0], cond, 6, 7)
+            agree = agreement(RuleSet([cond]), learned, boards=10000, games=300, seed=1)
+            assert agree.ok, agree.examples
+
+
+def test_standard_conditions_need_few_questions(standard_alone) -> None:
+    counts = {name: [r["questions_total"] for _, r in runs] for name, runs in standard_alone.items()}
+    assert all(n <= 11 for ns in counts.values() for n in ns), counts
+    assert mean(n for ns in counts.values() for n in ns) <= 7.0, counts
+    for runs in standard_alone.values():
+        for learned, _ in runs[1:]:
+            assert agreement(RuleSet([c for c in standard().conditions if c.name == learned.conditions[0].name]),
+                             learned, boards=1000, games=20).ok
+
+
+def test_whole_standard_game_is_taught_in_one_session() -> None:
+    learned, report = _learn(standard())
+    assert [c["name"] for c in report["conditions"]] == ["row", "column", "diagonal", "anti-diagonal"]
+    assert all(c["questions"] <= 11 and c["confirmed"] for c in report["conditions"])
+    assert report["questions_total"] == sum(c["questions"] for c in report["conditions"])
+    assert agreement(standard(), learned, boards=10000, games=300, seed=2).ok
+
+
+@pytest.mark.parametrize("kind", list(VARIANTS))
+def test_variant_kinds_are_learned_exactly(kind: str) -> None:
+    truth = VARIANTS[kind]
+    learned, report = _learn(truth)
+    assert report["rejected"] == 0
+    assert all(c["questions"] <= 11 for c in report["conditions"]), report["conditions"]
+    agree = agreement(truth, learned, boards=10000, games=300, seed=3)
+    assert agree.ok, (report["conditions"], agree.examples)
+
+
+def test_standard_plus_a_house_rule() -> None:
+    """The house rule (a 2x2 square) is unknown while the diagonals are taught, so some
+    question boards are wins by it; the stated-back check catches the resulting mistakes."""
+    truth = RuleSet(standard().conditions + [Condition("square", SQUARE)])
+    learned, report = _learn(truth)
+    assert agreement(truth, learned, boards=10000, games=300, seed=4).ok
+    assert all(c["questions"] <= 11 for c in report["conditions"])
+    assert len(learned.conditions) == 5
+
+
+def test_fifty_random_patterns_are_learned_exactly() -> None:
+    """Fewer boards per pattern here (2,000 + 60 games); bench/learner.py checks 10,000 + 300."""
+    rng = random.Random(11)
+    counts = []
+    for i in range(50):
+        truth = RuleSet([random_pattern(rng, f"p{i}")])
+        learned, report = _learn(truth, seed=i)
+        counts += [c["questions"] for c in report["conditions"]]
+        agree = agreement(truth, learned, boards=2000, games=60, seed=i)
+        assert agree.ok, (i, truth.conditions[0].cells, report["conditions"])
+    assert max(counts) <= 11, counts
+
+
+# -- the session interface -----------------------------------------------------------
+
+def _stacks(board: Board) -> list[list[int]]:
+    return [[int(board.grid[r, c]) for r in range(board.heights[c])] for c in range(board.columns)]
+
+
+def _apply_calls(demo: Board, calls: list[str]) -> Board:
+    """Replay the readable manipulation calls on the demonstration's column stacks."""
+    stacks = _stacks(demo)
+    for call in calls:
+        name, args = call.split("(")
+        a, b = (int(x) for x in args.rstrip(")").split(","))
+        if name == "translate":
+            moved = [[] for _ in stacks]
+            for c, st in enumerate(stacks):
+                if st:
+                    moved[c + b] = st
+            stacks = moved  # both colours are translated together by the learner
+        elif name == "remove_action":
+            assert stacks[a] and stacks[a][-1] == b, call
+            stacks[a].pop()
+        else:
+            stacks[a].append(b)
+    board = Board(demo.rows, demo.columns)
+    for c, st in enumerate(stacks):
+        for p in st:
+            board.drop(c, p)
+    return board
+
+
+def test_every_question_is_a_legal_board_built_from_the_demonstration() -> None:
+    truth = RuleSet([standard().conditions[2]])
+    demo = SimulatedTeacher(truth, seed=5).demonstrate(None)
+    learner = ConditionLearner(demo)
+    seen = 0
+    while (q := learner.next_question()) is not None:
+        assert isinstance(q, Question) and q.kind in ALL and set(q.kinds) <= set(ALL)
+        assert is_legal_position(q.board) and q.board.fits_alternating_play()
+        assert branch_to_board(q.branch) == q.board
+        assert q.text == f"Is this a win for {'yellow' if q.player == YELLOW else 'red'}?"
+        assert q.change.startswith("I ") and q.calls
+        assert _apply_calls(demo, q.calls) == q.board
+        learner.answer(q, truth.is_win(q.board, q.player))
+        seen += 1
+    assert seen >= 4 and learner.unconfirmed() == []
+
+
+def test_describe_result_and_example_board() -> None:
+    truth = RuleSet([standard().conditions[1]])
+    demo = SimulatedTeacher(truth, seed=0).demonstrate(None)
+    cond, history = learn_condition(demo, truth.is_win)
+    learner = ConditionLearner(demo)
+    for q, a in history:
+        assert learner.next_question().board == q.board
+        learner.answer(learner._pending, a)
+    assert learner.next_question() is None
+    assert learner.describe() == "four yellow chips in a column, anywhere; red wins the same way"
+    example = learner.example_board()
+    assert is_legal_position(example) and truth.is_win(example, YELLOW)
+    assert json.loads(json.dumps(cond.to_dict()))["anchors"] == "any"
+
+
+def test_result_is_usable_mid_way_and_the_budget_is_honoured() -> None:
+    truth = RuleSet([standard().conditions[0]])
+    demo = SimulatedTeacher(truth).demonstrate(None)
+    learner = ConditionLearner(demo, budget=2)
+    mid = learner.result()
+    assert RuleSet([mid]).is_win(demo, YELLOW)  # most specific reading still covers the demo
+    assert mid.anchors != "any" and mid.winners == (YELLOW,)
+    asked = 0
+    while (q := learner.next_question()) is not None:
+        learner.answer(q, truth.is_win(q.board, q.player))
+        asked += 1
+    assert asked == 2 and learner.unconfirmed()
+
+
+def test_known_conditions_never_answer_a_question() -> None:
+    truth = standard()
+    known = RuleSet(truth.conditions[:2])
+    demo = SimulatedTeacher(truth, seed=1).demonstrate(known)
+    learner = ConditionLearner(demo, known)
+    while (q := learner.next_question()) is not None:
+        assert not known.is_win(q.board, q.player)
+        learner.answer(q, truth.is_win(q.board, q.player))
+    assert same_meaning(learner.result(), truth.conditions[2], 6, 7)
+    with pytest.raises(ValueError, match="already a win"):
+        ConditionLearner(Board.from_text(["......."] * 5 + ["YYYY..."]), known)
+
+
+def test_bad_demonstrations_and_answers_are_refused() -> None:
+    with pytest.raises(ValueError, match="no yellow chip"):
+        ConditionLearner(Board())
+    with pytest.raises(ValueError, match="unknown question type"):
+        ConditionLearner(Board.from_moves("0"), question_types=("colour", "magic"))
+    learner = ConditionLearner(Board.from_text(["......."] * 5 + ["YYYY..."]))
+    learner.next_question()
+    with pytest.raises(ValueError, match="next_question"):
+        learner.answer(Question("colour", board_to_branch(Board()), Board(), 1, [], "", ""), True)
+
+
+def test_removed_question_types_keep_the_most_specific_reading() -> None:
+    truth = RuleSet([standard().conditions[2]])
+    demo = SimulatedTeacher(truth, seed=0).demonstrate(None)
+    for removed in ("p1_translation", "p2_actions", "either_actions", "p1_count"):
+        types = tuple(t for t in ALL if t != removed)
+        cond, history = learn_condition(demo, truth.is_win, question_types=types)
+        assert all(removed not in q.kinds for q, _ in history)
+        kinds = [k for *_, k in cond.cells]
+        if removed == "p1_translation":
+            assert len(cond.anchors) == 1
+        if removed == "p2_actions":
+            assert kinds.count("other") == demo.count(RED)
+        if removed == "either_actions":
+            assert "empty" in kinds
+        if removed == "p1_count":
+            assert kinds.count("own") == 4
+
+
+def test_noisy_teacher_is_caught_and_the_rule_still_recovered() -> None:
+    recovered = 0
+    flipped = 0
+    for seed in range(6):
+        truth = RuleSet([standard().conditions[seed % 4]])
+        teacher = SimulatedTeacher(truth, seed=seed, noise=0.1)
+        learned, report = teach(teacher)
+        flipped += teacher.flipped
+        recovered += agreement(truth, learned, boards=1500, games=20, seed=seed).ok
+    assert flipped > 0 and recovered >= 5
+
+
+def test_teach_command_writes_rules_and_report(tmp_path) -> None:
+    truth = tmp_path / "truth.json"
+    RuleSet([standard().conditions[1], Condition("yrry", VARIANTS["needs red chips"].conditions[0].cells)]).save(truth)
+    out, rep = tmp_path / "learned.json", tmp_path / "report.json"
+    run = subprocess.run([sys.executable, "-m", "c4drake.cli", "teach", "--truth", str(truth), "--out", str(out),
+                          "--seed", "3", "--budget", "15", "--report", str(rep)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert "Is this a win for" in run.stdout and "Teacher: no" in run.stdout
+    report = json.loads(rep.read_text())
+    assert [set(c) >= {"name", "questions"} for c in report["conditions"]] == [True, True]
+    assert report["questions_total"] == sum(c["questions"] for c in report["conditions"])
+    assert agreement(RuleSet.load(truth), RuleSet.load(out), boards=3000, games=50).ok
+    bad = subprocess.run([sys.executable, "-m", "c4drake.cli", "teach", "--truth", str(truth), "--out", str(out),
+                          "--noise", "0.7"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "noise must be in" in bad.stderr
+
+
+# -- what keeps the learner fast must not change what it asks ----------------------------
+
+def _forget(learner: ConditionLearner) -> None:
+    """Drop everything the learner remembers between questions (layouts, answers, legality)."""
+    for memo in (learner._layouts, learner._composed, learner._frames, learner._random,
+                 learner._other_matches, learner._known_wins, learner._legal, learner.vs._answers):
+        memo.clear()
+    learner.vs._alive_key = None
+
+
+@pytest.mark.parametrize("case", ["anti-diagonal, three known", "random pattern", "needs an empty gap",
+                                  "shown, with a red chip"])
+def test_remembered_work_never_changes_the_questions(case: str) -> None:
+    known = None
+    if case == "anti-diagonal, three known":
+        truth = RuleSet(standard().conditions + [Condition("square", SQUARE)])
+        known = RuleSet(standard().conditions[:3])
+    elif case == "random pattern":
+        truth = RuleSet([random_pattern(random.Random(7), "p")])
+    else:
+        truth = VARIANTS[case]
+    demo = SimulatedTeacher(truth, seed=2).demonstrate(known)
+    remembering, forgetting = ConditionLearner(demo, known), ConditionLearner(demo, known)
+    asked = 0
+    while True:
+        q = remembering.next_question()
+        _forget(forgetting)
+        q2 = forgetting.next_question()
+        assert (q is None) == (q2 is None)
+        if q is None:
+            break
+        assert (q.board, q.player, q.kinds, q.change, q.calls) == (q2.board, q2.player, q2.kinds, q2.change, q2.calls)
+        yes = truth.is_win(q.board, q.player)
+        remembering.answer(q, yes)
+        forgetting.answer(q2, yes)
+        asked += 1
+    assert asked >= 4
+    assert remembering.result().to_dict() == forgetting.result().to_dict()
+
+
+def _random_request(rng: random.Random) -> tuple[dict, list]:
+    """Chips (0 = keep empty) low on the board, sometimes one off it, and cells to keep clear."""
+    assign = {}
+    for _ in range(rng.randint(1, 7)):
+        assign[(rng.randint(0, 4), rng.randint(-1 if rng.random() < 0.05 else 0, 6))] = rng.choice((1, 1, 2, 2, 0))
+    clear = [(rng.randint(0, 5), rng.randint(0, 6)) for _ in range(rng.randint(0, 8))]
+    return assign, clear
+
+
+def test_layouts_refused_from_counts_alone_are_really_impossible() -> None:
+    """``_cannot_lay_out`` only refuses layouts that ``_layout`` cannot build, and every layout
+    holds what ``_sure_grid`` says all of them hold: the shortcuts change no question."""
+    learner = ConditionLearner(Board.from_text(["......."] * 5 + ["YYYY..."]))
+    rng = random.Random(3)
+    refused = built = 0
+    for _ in range(300):
+        assign, clear = _random_request(rng)
+        key, clear_key = tuple(sorted(assign.items())), tuple(sorted(set(clear)))
+        sure = learner._sure_grid(assign, clear)
+        boards = [learner._layout(assign, clear, 0, -1, rng.randint(0, 2), random.Random(k), rng.random() < 0.5)
+                  for k in range(3)]
+        for support in (0, YELLOW, RED):
+            for pairs in range(4):
+                for lead in (False, True):
+                    board = learner._layout(assign, clear, 0, support, pairs, None, lead)
+                    if learner._cannot_lay_out(assign, key, clear, clear_key, support, pairs, lead):
+                        assert board is None, (assign, clear, support, pairs, lead)
+                        refused += 1
+                    boards.append(board)
+        for board in boards:
+            if board is not None:
+                built += 1
+                fixed = sure != 3
+                assert (board.grid[fixed] == sure[fixed]).all(), (assign, clear)
+    assert refused > 100 and built > 100
+
+
+def test_remembered_legality_agrees_with_building_the_branch() -> None:
+    rng = random.Random(4)
+    legal = 0
+    for _ in range(400):
+        board = Board()
+        for _ in range(rng.randint(0, 20)):
+            col = rng.choice(board.legal_moves())
+            board.drop(col, rng.choice((YELLOW, RED)) if rng.random() < 0.3 else (YELLOW if len(board.history) % 2 == 0 else RED))
+        for effort in (150, 20000):
+            try:
+                board_to_branch(board, effort=effort)
+                expected = True
+            except GameTreeError:
+                expected = False
+            assert is_legal_position(board, effort) == expected, (board.to_text(), effort)
+            legal += expected
+    assert 0 < legal < 800
