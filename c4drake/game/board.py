@@ -7,6 +7,8 @@ coordinates, so this module is the one place where they are defined.
 """
 from __future__ import annotations
 
+import json
+from pathlib import Path
 from typing import Iterable, Iterator, Sequence
 
 import numpy as np
@@ -76,6 +78,28 @@ class Board:
                     raise BoardError(f"floating chip at row {top}, column {c}: row {r} below it is empty")
             board.heights[c] = h
         return board
+
+    @classmethod
+    def load(cls, path: str | Path) -> "Board":
+        """Board text from a file: plain lines (top row first), or a JSON list of row strings."""
+        try:
+            text = Path(path).read_text()
+        except OSError as e:
+            raise BoardError(f"{path}: cannot read ({e.strerror})") from None
+        except UnicodeDecodeError:
+            raise BoardError(f"{path}: not a text file") from None
+        stripped = text.strip()
+        try:
+            if not stripped.startswith("["):
+                return cls.from_text(stripped)
+            rows = json.loads(stripped)
+            if not isinstance(rows, list):
+                raise BoardError("a JSON board must be a list of row strings")
+            return cls.from_text(rows)
+        except json.JSONDecodeError as e:
+            raise BoardError(f"{path}: bad JSON board ({e.msg})") from None
+        except BoardError as e:
+            raise BoardError(f"{path}: {e}") from None
 
     @classmethod
     def from_moves(cls, moves: str | Iterable[int], rows: int = 6, columns: int = 7,

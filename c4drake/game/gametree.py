@@ -4,15 +4,14 @@ The robot reasons over a game tree, as in Ayub & Wagner (2020): a *branch* is
 the sequence of actions (columns) the players took, player 1 (yellow) first.
 A demonstration shows the winner's chips but not the order nor, usually, the
 opponent's moves, so a step's action may be unknown (``None``). The paper's
-three manipulation functions (``translate``, ``add_action``,
-``remove_action``) turn the demonstrated branch into hypothetical branches,
-and ``branch_to_board`` turns each into the board picture the person is asked
-about; ``board_to_branch`` goes the other way.
+three manipulation functions (:mod:`c4drake.game.operations`) turn the
+demonstrated branch into hypothetical branches, and ``branch_to_board`` turns
+each into the board picture the person is asked about; ``board_to_branch``
+goes the other way. docs/gametree.md states these rules for anyone replaying
+a question.
 
-Ordering semantics (they matter for gravity): chips land in step order, so a
-later step in a column sits on top of an earlier one. ``remove_action`` makes
-the *topmost* such chip unknown (the chips above it fall down one cell);
-``add_action`` puts the new chip on top of its column.
+Ordering semantics (they matter for gravity): known chips land in step order,
+so a later step in a column sits on top of an earlier one.
 
 Unknown-step fill policy (``branch_to_board``): every known step is played
 first, in order; then each unknown step, in order, is dropped into the column
@@ -27,7 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Iterable, Iterator, Sequence
 
-from c4drake.game.board import NAME, RED, YELLOW, Board, BoardError, other
+from c4drake.game.board import RED, YELLOW, Board
 
 
 class GameTreeError(ValueError):
@@ -122,62 +121,6 @@ class GameTree:
 
     def from_board(self, board: Board, pad: bool = False) -> Branch:
         return board_to_branch(board, pad=pad)
-
-
-# -- the paper's manipulation functions -------------------------------------
-
-def translate(branch: Branch, player: int, offset: int) -> Branch:
-    """Shift every known action of ``player`` by ``offset`` columns.
-
-    Refuses (GameTreeError) when a shifted action leaves 0..columns-1.
-    """
-    steps = []
-    for i, s in enumerate(branch.steps):
-        if s.player == player and s.action is not None:
-            a = s.action + offset
-            if not 0 <= a < branch.columns:
-                raise GameTreeError(f"translate({player}, {offset:+d}) moves {NAME.get(player, player)}'s action "
-                                    f"{s.action} (step {i + 1}) to column {a}, off the board (0..{branch.columns - 1})")
-            steps.append(Step(player, a))
-        else:
-            steps.append(s)
-    return branch.with_steps(steps)
-
-
-def remove_action(branch: Branch, action: int, player: int) -> Branch:
-    """Make ``player``'s topmost chip in column ``action`` unknown (its step stays, so turns still alternate)."""
-    for i in range(len(branch.steps) - 1, -1, -1):
-        s = branch.steps[i]
-        if s.player == player and s.action == action:
-            steps = list(branch.steps)
-            steps[i] = Step(player, None)
-            return branch.with_steps(steps)
-    raise GameTreeError(f"remove_action({action}, {player}): {NAME.get(player, player)} has no action in column {action}")
-
-
-def add_action(branch: Branch, action: int, player: int) -> Branch:
-    """Give ``player`` a chip on top of column ``action``.
-
-    Fills ``player``'s first unknown step that comes after every known step in
-    that column (so the chip lands on top); otherwise appends a step, with an
-    unknown opponent step in between when turns must alternate.
-    """
-    if not 0 <= action < branch.columns:
-        raise GameTreeError(f"add_action({action}, {player}): column {action} is off the board (0..{branch.columns - 1})")
-    if player not in (YELLOW, RED):
-        raise GameTreeError(f"add_action({action}, {player}): player must be 1 or 2")
-    last = max((i for i, s in enumerate(branch.steps) if s.action == action), default=-1)
-    steps = list(branch.steps)
-    for i in range(last + 1, len(steps)):
-        if steps[i].player == player and steps[i].action is None:
-            steps[i] = Step(player, action)
-            return branch.with_steps(steps)
-    if branch.alternating:
-        nxt = YELLOW if len(steps) % 2 == 0 else RED
-        if nxt != player:
-            steps.append(Step(nxt, None))
-    steps.append(Step(player, action))
-    return branch.with_steps(steps)
 
 
 # -- branch <-> board --------------------------------------------------------
@@ -341,5 +284,5 @@ def is_legal_stacks(stacks: Sequence[Sequence[int]], effort: int = 20000) -> boo
             or _search_order(lists, total, False, effort) is not None)
 
 
-__all__ = ["GameTree", "Branch", "Step", "GameTreeError", "translate", "add_action", "remove_action",
-           "branch_to_board", "board_to_branch", "is_legal_position", "is_legal_stacks", "BoardError", "other"]
+__all__ = ["GameTree", "Branch", "Step", "GameTreeError", "branch_to_board", "board_to_branch", "is_legal_position",
+           "is_legal_stacks"]
