@@ -30,9 +30,9 @@ def grids_to_bits(grids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return y, r_
 
 
-def wins(rules: RuleSet, yellow: np.ndarray, red: np.ndarray, player: int) -> np.ndarray:
-    """Vectorised ``rules.is_win`` over many bitboards."""
-    pls = [pl for _, pl in rules.placements[player]]
+def wins(rules: RuleSet, yellow: np.ndarray, red: np.ndarray, player: int, losses: bool = False) -> np.ndarray:
+    """Vectorised ``rules.is_win`` (``rules.is_loss`` with ``losses``) over many bitboards."""
+    pls = [pl for _, pl in (rules.loss_placements if losses else rules.placements)[player]]
     out = np.zeros(yellow.shape, dtype=bool)
     if not pls:
         return out
@@ -89,7 +89,7 @@ def planted_grids(rules_list: Sequence[RuleSet], rng: np.random.Generator, n: in
             out[i] = base[i]
             continue
         pl = pls[rng.integers(len(pls))]
-        p = cond.winners[rng.integers(len(cond.winners))]
+        p = cond.players[rng.integers(len(cond.players))]
         ar, ac = pl.anchor
         fixed = {(ar + dr, ac + dc): {"own": p, "other": other(p), "empty": 0}[k] for dr, dc, k in cond.cells}
         if near_miss:
@@ -113,8 +113,14 @@ class Agreement:
         return self.board_disagreements == 0 and self.game_disagreements == 0
 
 
+def _tests(truth: RuleSet, learned: RuleSet) -> tuple[tuple[int, bool], ...]:
+    """(player, losses) pairs to compare: both players' wins, and their losses where either has any."""
+    losses = (False, True) if truth.has_losses or learned.has_losses else (False,)
+    return tuple((p, loss) for p in (YELLOW, RED) for loss in losses)
+
+
 def compare_on_boards(truth: RuleSet, learned: RuleSet, n: int = 10000, seed: int = 0) -> Agreement:
-    """Both players' win tests on random, planted and near-miss boards (a third each)."""
+    """Both players' win (and loss) tests on random, planted and near-miss boards (a third each)."""
     rng = np.random.default_rng(seed)
     k = n // 3
     grids = np.concatenate([random_grids(rng, n - 2 * k, truth.rows, truth.columns),
@@ -122,17 +128,18 @@ def compare_on_boards(truth: RuleSet, learned: RuleSet, n: int = 10000, seed: in
                             planted_grids([truth, learned], rng, k, near_miss=True)])
     y, r = grids_to_bits(grids)
     agree = Agreement(boards=len(grids))
-    for p in (YELLOW, RED):
-        diff = wins(truth, y, r, p) != wins(learned, y, r, p)
+    for p, loss in _tests(truth, learned):
+        diff = wins(truth, y, r, p, loss) != wins(learned, y, r, p, loss)
         agree.board_disagreements += int(diff.sum())
         for i in np.nonzero(diff)[0][:2]:
-            agree.examples.append(f"player {p}: " + " / ".join(Board.from_grid(grids[i]).to_text()))
+            agree.examples.append(f"player {p}{' loses' if loss else ''}: "
+                                  + " / ".join(Board.from_grid(grids[i]).to_text()))
     return agree
 
 
 def compare_in_games(truth: RuleSet, learned: RuleSet, games: int = 300, seed: int = 0,
                      agree: Agreement | None = None) -> Agreement:
-    """Random games to the end of the board; both players' wins compared after every move."""
+    """Random games to the end of the board; both players' wins (and losses) compared after every move."""
     rng = random.Random(seed)
     agree = agree or Agreement()
     for _ in range(games):
@@ -144,7 +151,7 @@ def compare_in_games(truth: RuleSet, learned: RuleSet, games: int = 300, seed: i
             grids.append(board.grid.copy())
             player = other(player)
         y, r = grids_to_bits(np.array(grids))
-        bad = any((wins(truth, y, r, p) != wins(learned, y, r, p)).any() for p in (YELLOW, RED))
+        bad = any((wins(truth, y, r, p, loss) != wins(learned, y, r, p, loss)).any() for p, loss in _tests(truth, learned))
         agree.games += 1
         agree.game_disagreements += int(bad)
     return agree

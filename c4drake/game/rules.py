@@ -1,9 +1,11 @@
-"""Win conditions in the ``c4drake.rules/1`` format, and a fast win test.
+"""Ways to win and to lose in the ``c4drake.rules/1`` format, and fast tests for both.
 
-A condition is compiled to one triple of bitmasks per placement
-(own, other, empty), so deciding "is this a win for p" is a handful of
-integer ANDs, and after a move only the placements touching that cell are
-re-tested. The bit layout is the usual Connect Four one, column-major with a
+A condition names its ``winners`` (the players who win by satisfying it) or,
+instead, its ``losers`` (the players who lose by satisfying it); docs/rules-format.md
+gives the format and the outcome order after a move. A condition is compiled to
+one triple of bitmasks per placement (own, other, empty), so deciding "is this
+a win (a loss) for p" is a handful of integer ANDs, and after a move only the
+placements touching that cell are re-tested. The bit layout is the usual Connect Four one, column-major with a
 spare bit on top of every column: bit ``c * (rows + 1) + r``. The engine uses
 the same layout, so it takes these masks as they are.
 """
@@ -59,13 +61,37 @@ class Placement:
 
 @dataclass
 class Condition:
-    """One way to win: a pattern of cells, where it may be placed, who wins by it."""
+    """One way to win (or to lose): a pattern of cells, where it may be placed, and who
+    wins by it (``winners``) or, for a losing condition, who loses by it (``losers``)."""
 
     name: str
     cells: tuple[tuple[int, int, str], ...]
     anchors: str | tuple[tuple[int, int], ...] = "any"
     winners: tuple[int, ...] = (YELLOW, RED)
     extra: dict[str, Any] = field(default_factory=dict)
+    losers: tuple[int, ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.losers and self.winners:
+            raise RulesError(f"condition {self.name!r}: give winners or losers, not both")
+        if not (self.losers or self.winners):
+            raise RulesError(f"condition {self.name!r}: needs winners or losers")
+
+    @classmethod
+    def losing(cls, name: str, cells: tuple[tuple[int, int, str], ...],
+               anchors: str | tuple[tuple[int, int], ...] = "any", losers: tuple[int, ...] = (YELLOW, RED),
+               extra: dict[str, Any] | None = None) -> "Condition":
+        """A way to lose: ``losers`` lose when they satisfy it."""
+        return cls(name, cells, anchors, (), dict(extra or {}), tuple(losers))
+
+    @property
+    def is_loss(self) -> bool:
+        return bool(self.losers)
+
+    @property
+    def players(self) -> tuple[int, ...]:
+        """The players the condition is about (its winners, or its losers)."""
+        return self.losers or self.winners
 
     def placements(self, rows: int, columns: int) -> list[Placement]:
         """Every allowed anchor whose cells all lie on the board."""
@@ -91,9 +117,10 @@ class Condition:
         return out
 
     def to_dict(self) -> dict[str, Any]:
-        d: dict[str, Any] = {"name": self.name, "winners": list(self.winners),
-                             "cells": [[dr, dc, chip] for dr, dc, chip in self.cells],
-                             "anchors": "any" if self.anchors == "any" else [list(a) for a in self.anchors]}
+        d: dict[str, Any] = {"name": self.name}
+        d["losers" if self.is_loss else "winners"] = list(self.players)
+        d["cells"] = [[dr, dc, chip] for dr, dc, chip in self.cells]
+        d["anchors"] = "any" if self.anchors == "any" else [list(a) for a in self.anchors]
         d.update(self.extra)
         return d
 
@@ -101,9 +128,9 @@ class Condition:
         """A one-line summary for `rules check` and logs."""
         kinds = {k: sum(1 for *_, ch in self.cells if ch == k) for k in CHIPS}
         where = "anywhere" if self.anchors == "any" else f"at {len(self.anchors)} anchor(s)"
-        who = " and ".join({YELLOW: "yellow", RED: "red"}[w] for w in self.winners)
+        who = " and ".join({YELLOW: "yellow", RED: "red"}[w] for w in self.players)
         parts = [f"{kinds['own']} own"] + [f"{kinds[k]} {k}" for k in ("other", "empty") if kinds[k]]
-        return f"{self.name}: {', '.join(parts)} cells, {where}, won by {who}"
+        return f"{self.name}: {', '.join(parts)} cells, {where}, {'lost' if self.is_loss else 'won'} by {who}"
 
 
 def _int(value: Any, where: str) -> int:
@@ -112,23 +139,31 @@ def _int(value: Any, where: str) -> int:
     return value
 
 
+def _players(value: Any, where: str) -> tuple[int, ...]:
+    if not isinstance(value, list) or not value:
+        raise RulesError(f"{where}: must be a non-empty list of 1 and/or 2")
+    for i, w in enumerate(value):
+        if _int(w, f"{where}[{i}]") not in (YELLOW, RED):
+            raise RulesError(f"{where}[{i}]: player must be 1 or 2, got {w}")
+    if len(set(value)) != len(value):
+        raise RulesError(f"{where}: repeated player")
+    return tuple(value)
+
+
 def condition_from_dict(d: Any, where: str) -> Condition:
     if not isinstance(d, dict):
         raise RulesError(f"{where}: a condition must be an object")
-    for key in ("name", "winners", "cells", "anchors"):
+    for key in ("name", "cells", "anchors"):
         if key not in d:
             raise RulesError(f"{where}: missing key '{key}'")
+    if ("winners" in d) == ("losers" in d):
+        raise RulesError(f"{where}: needs exactly one of 'winners' and 'losers'"
+                         + (" (a condition cannot have both)" if "winners" in d else ""))
     name = d["name"]
     if not isinstance(name, str) or not name:
         raise RulesError(f"{where}.name: must be a non-empty string")
-    winners = d["winners"]
-    if not isinstance(winners, list) or not winners:
-        raise RulesError(f"{where}.winners: must be a non-empty list of 1 and/or 2")
-    for i, w in enumerate(winners):
-        if _int(w, f"{where}.winners[{i}]") not in (YELLOW, RED):
-            raise RulesError(f"{where}.winners[{i}]: player must be 1 or 2, got {w}")
-    if len(set(winners)) != len(winners):
-        raise RulesError(f"{where}.winners: repeated player")
+    kind = "losers" if "losers" in d else "winners"
+    players = _players(d[kind], f"{where}.{kind}")
     cells_in = d["cells"]
     if not isinstance(cells_in, list) or not cells_in:
         raise RulesError(f"{where}.cells: must be a non-empty list")
@@ -159,8 +194,10 @@ def condition_from_dict(d: Any, where: str) -> Condition:
         anchors = tuple(lst)
     else:
         raise RulesError(f"{where}.anchors: must be \"any\" or a list of [row, column]")
-    extra = {k: d[k] for k in d if k not in ("name", "winners", "cells", "anchors")}
-    return Condition(name, tuple(cells), anchors, tuple(winners), extra)
+    extra = {k: d[k] for k in d if k not in ("name", "winners", "losers", "cells", "anchors")}
+    if kind == "losers":
+        return Condition.losing(name, tuple(cells), anchors, players, extra)
+    return Condition(name, tuple(cells), anchors, players, extra)
 
 
 class RuleSet:
@@ -174,19 +211,27 @@ class RuleSet:
         self._compile()
 
     def _compile(self) -> None:
-        # per player: list of (condition index, Placement); and per cell bit the subset touching it
+        # per player: (condition index, Placement) of its ways to win (``placements``) and to
+        # lose (``loss_placements``); and per cell bit the ones touching it
         self.placements: dict[int, list[tuple[int, Placement]]] = {YELLOW: [], RED: []}
+        self.loss_placements: dict[int, list[tuple[int, Placement]]] = {YELLOW: [], RED: []}
         self.by_cell: dict[int, dict[int, list[tuple[int, Placement]]]] = {YELLOW: {}, RED: {}}
+        self.loss_by_cell: dict[int, dict[int, list[tuple[int, Placement]]]] = {YELLOW: {}, RED: {}}
         for i, cond in enumerate(self.conditions):
             pls = cond.placements(self.rows, self.columns)
-            for p in cond.winners:
+            table, cells = (self.loss_placements, self.loss_by_cell) if cond.is_loss else (self.placements, self.by_cell)
+            for p in cond.players:
                 for pl in pls:
-                    self.placements[p].append((i, pl))
+                    table[p].append((i, pl))
                     m = pl.cells
                     while m:
                         low = m & -m
-                        self.by_cell[p].setdefault(low.bit_length() - 1, []).append((i, pl))
+                        cells[p].setdefault(low.bit_length() - 1, []).append((i, pl))
                         m ^= low
+
+    @property
+    def has_losses(self) -> bool:
+        return any(c.is_loss for c in self.conditions)
 
     # -- io ---------------------------------------------------------------
     @classmethod
@@ -245,32 +290,70 @@ class RuleSet:
         if (board.rows, board.columns) != (self.rows, self.columns):
             raise BoardError(f"board is {board.rows} x {board.columns}, rules are for {self.rows} x {self.columns}")
 
-    def winning_condition(self, board: Board, player: int) -> Condition | None:
-        """The first condition by which ``player`` wins on ``board``, or None."""
+    def _satisfied(self, board: Board, player: int, table: dict[int, list[tuple[int, Placement]]]
+                   ) -> Condition | None:
         self._check_size(board)
         y, r = bitboards(board)
         mine, theirs = (y, r) if player == YELLOW else (r, y)
-        for i, pl in self.placements[player]:
+        for i, pl in table[player]:
             if pl.holds(mine, theirs):
                 return self.conditions[i]
         return None
 
+    def winning_condition(self, board: Board, player: int) -> Condition | None:
+        """The first condition by which ``player`` wins on ``board``, or None."""
+        return self._satisfied(board, player, self.placements)
+
+    def losing_condition(self, board: Board, player: int) -> Condition | None:
+        """The first condition by which ``player`` loses on ``board``, or None."""
+        return self._satisfied(board, player, self.loss_placements)
+
     def is_win(self, board: Board, player: int) -> bool:
         return self.winning_condition(board, player) is not None
+
+    def is_loss(self, board: Board, player: int) -> bool:
+        return self.losing_condition(board, player) is not None
 
     def wins_bits(self, mine: int, theirs: int, player: int) -> bool:
         """Full win test on bitboards (mine = ``player``'s chips)."""
         return any(pl.holds(mine, theirs) for _, pl in self.placements[player])
 
+    def loses_bits(self, mine: int, theirs: int, player: int) -> bool:
+        """Full loss test on bitboards (mine = ``player``'s chips)."""
+        return any(pl.holds(mine, theirs) for _, pl in self.loss_placements[player])
+
     def wins_at(self, mine: int, theirs: int, player: int, cell_bit: int) -> bool:
         """Incremental test: only placements touching ``cell_bit``."""
         return any(pl.holds(mine, theirs) for _, pl in self.by_cell[player].get(cell_bit, ()))
 
+    def loses_at(self, mine: int, theirs: int, player: int, cell_bit: int) -> bool:
+        """Incremental loss test: only losing placements touching ``cell_bit``."""
+        return any(pl.holds(mine, theirs) for _, pl in self.loss_by_cell[player].get(cell_bit, ()))
+
+    def decided_by(self, board: Board, outcome: int) -> tuple[Condition, bool] | None:
+        """The condition that gave ``outcome`` on a finished board, and whether it was a loss
+        (the loser satisfied it) rather than a win, for announcing how a game ended."""
+        if outcome not in (YELLOW, RED):
+            return None
+        row, col = board.history[-1] if board.history else (None, None)
+        mover = board[row, col] if row is not None else outcome
+        if outcome == mover:  # the mover won, or the opponent lost
+            order = ((self.winning_condition, mover, False), (self.losing_condition, other(mover), True))
+        else:
+            order = ((self.losing_condition, mover, True), (self.winning_condition, other(mover), False))
+        for find, player, loss in order:
+            cond = find(board, player)
+            if cond is not None:
+                return cond, loss
+        return None
+
     def outcome_after_move(self, board: Board, incremental: bool = True) -> int | None:
         """Spec outcome after the last drop on ``board``: winner, 0 for a draw, None to go on.
 
-        The incremental test assumes nobody had won before that drop, which is
-        how play proceeds; pass ``incremental=False`` for an arbitrary board.
+        In order (docs/rules-format.md): the mover's win, the mover's loss, the
+        opponent's win, the opponent's loss, a full board. The incremental test
+        assumes nothing had decided the game before that drop, which is how play
+        proceeds; pass ``incremental=False`` for an arbitrary board.
         """
         if not board.history:
             raise BoardError("outcome_after_move needs a board with a last move")
@@ -280,10 +363,12 @@ class RuleSet:
         bits = {YELLOW: y, RED: r}
         cb = bit(row, col, board.rows)
         for p in (mover, other(mover)):
-            test = (self.wins_at(bits[p], bits[other(p)], p, cb) if incremental
-                    else self.wins_bits(bits[p], bits[other(p)], p))
-            if test:
+            mine, theirs = bits[p], bits[other(p)]
+            if self.wins_at(mine, theirs, p, cb) if incremental else self.wins_bits(mine, theirs, p):
                 return p
+            if self.loss_placements[p] and (self.loses_at(mine, theirs, p, cb) if incremental
+                                            else self.loses_bits(mine, theirs, p)):
+                return other(p)
         return 0 if board.is_full() else None
 
     def summary(self) -> list[str]:

@@ -36,6 +36,23 @@ def test_vectorised_win_test_matches_the_rule_set() -> None:
             assert ref.any() and not ref.all()
 
 
+def test_agreement_compares_ways_to_lose_too() -> None:
+    col = standard().conditions[1]
+    misere = RuleSet([Condition.losing("column", col.cells)])
+    assert agreement(misere, misere, boards=3000, games=30).ok
+    red_only = RuleSet([Condition.losing("column", col.cells, losers=(RED,))])
+    as_win = RuleSet([col])
+    for other_rules in (red_only, as_win):
+        found = agreement(misere, other_rules, boards=3000, games=30)
+        assert found.board_disagreements > 0 and found.game_disagreements > 0
+    rng = np.random.default_rng(4)
+    grids = planted_grids([misere], rng, 400)
+    y, r = grids_to_bits(grids)
+    ref = np.array([misere.is_loss(Board.from_grid(g), YELLOW) for g in grids])
+    assert np.array_equal(wins(misere, y, r, YELLOW, losses=True), ref) and ref.any() and not ref.all()
+    assert not wins(misere, y, r, YELLOW).any()
+
+
 def test_agreement_finds_a_one_cell_difference() -> None:
     col = standard().conditions[1]
     truth = RuleSet([col])

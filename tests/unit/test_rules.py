@@ -174,3 +174,76 @@ def test_cli_rules(tmp_path, capsys):
     path.write_text(json.dumps(_bad(lambda s: s["conditions"][0].update(winners=[5]))))
     assert main(["rules", "check", str(path)]) == 2
     assert "conditions[0].winners[0]" in capsys.readouterr().err
+
+
+# -- ways to lose ---------------------------------------------------------------------------
+
+MIXED = {
+    "format": "c4drake.rules/1", "board": {"rows": 6, "columns": 7},
+    "conditions": [
+        {"name": "row", "winners": [1, 2], "anchors": "any",
+         "cells": [[0, 0, "own"], [0, 1, "own"], [0, 2, "own"], [0, 3, "own"]]},
+        {"name": "three-up", "losers": [1, 2], "anchors": "any",
+         "cells": [[0, 0, "own"], [1, 0, "own"], [2, 0, "own"]]},
+        {"name": "red-square", "losers": [2], "anchors": "any",
+         "cells": [[0, 0, "own"], [0, 1, "own"], [1, 0, "own"], [1, 1, "own"]]},
+    ]}
+
+
+def reference_outcome(rules: RuleSet, board: Board, mover: int) -> int | None:
+    """The spec's outcome order, from the cell-by-cell tests."""
+    def holds(player: int, losing: bool) -> bool:
+        kept = [c for c in rules.conditions if c.is_loss == losing]
+        return reference_wins(RuleSet([Condition(c.name, c.cells, c.anchors, c.players) for c in kept]), board, player)
+
+    o = other(mover)
+    for player, losing, result in ((mover, False, mover), (mover, True, o), (o, False, o), (o, True, mover)):
+        if holds(player, losing):
+            return result
+    return 0 if board.is_full() else None
+
+
+def test_losing_conditions_follow_the_outcome_order_in_random_games():
+    rules = RuleSet.from_dict(MIXED)
+    rng = random.Random(8)
+    seen = set()
+    for _ in range(300):
+        b, player = rules.new_board(), YELLOW
+        while True:
+            b.drop(rng.choice(b.legal_moves()), player)
+            fast = rules.outcome_after_move(b)
+            assert fast == rules.outcome_after_move(b, incremental=False) == reference_outcome(rules, b, player)
+            if fast is not None:
+                decided = rules.decided_by(b, fast)
+                seen.add((fast == player, None if decided is None else decided[1]))
+                break
+            player = other(player)
+    assert {(True, False), (False, True)} <= seen  # won by making a row, and won because the other side lost
+
+
+def test_a_move_that_completes_ones_own_loss_and_win_wins():
+    rules = RuleSet.from_dict(MIXED)
+    b = Board.from_text([".......", ".......", ".......", "Y......", "Y......", "YYY.RRR"])
+    b.drop(3, YELLOW)  # yellow already has its losing column of three, and now a row of four
+    assert rules.is_loss(b, YELLOW) and rules.is_win(b, YELLOW)
+    assert rules.outcome_after_move(b, incremental=False) == YELLOW
+
+
+def test_losers_round_trip_and_are_refused_with_winners():
+    rules = RuleSet.from_dict(MIXED)
+    again = RuleSet.from_dict(json.loads(rules.dumps()))
+    assert again.to_dict() == rules.to_dict()
+    assert [c.is_loss for c in again.conditions] == [False, True, True]
+    assert "lost by red" in again.summary()[2]
+    both = json.loads(json.dumps(MIXED))
+    both["conditions"][1]["winners"] = [1]
+    with pytest.raises(RulesError, match=r"conditions\[1\]: needs exactly one of 'winners' and 'losers'"):
+        RuleSet.from_dict(both)
+    neither = json.loads(json.dumps(MIXED))
+    del neither["conditions"][0]["winners"]
+    with pytest.raises(RulesError, match=r"conditions\[0\]: needs exactly one"):
+        RuleSet.from_dict(neither)
+    bad = json.loads(json.dumps(MIXED))
+    bad["conditions"][2]["losers"] = [3]
+    with pytest.raises(RulesError, match=r"conditions\[2\].losers\[0\]: player must be 1 or 2"):
+        RuleSet.from_dict(bad)
