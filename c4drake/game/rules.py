@@ -20,6 +20,11 @@ from c4drake.game.board import RED, YELLOW, Board, BoardError, other
 
 FORMAT = "c4drake.rules/1"
 CHIPS = ("own", "other", "empty")
+# What a rules file may hold (docs/rules-format.md): beyond these a file is refused at once
+# rather than compiled for minutes or into gigabytes.
+MAX_SIDE = 16            # rows and columns of the board
+MAX_CONDITIONS = 64
+MAX_FILE_BYTES = 1 << 20
 OPTIONAL_KEYS = ("description", "learned_from", "questions")
 
 
@@ -173,6 +178,8 @@ def condition_from_dict(d: Any, where: str) -> Condition:
         if not isinstance(cell, list) or len(cell) != 3:
             raise RulesError(f"{w}: must be [row_offset, column_offset, chip]")
         dr, dc = _int(cell[0], w + "[0]"), _int(cell[1], w + "[1]")
+        if max(abs(dr), abs(dc)) >= MAX_SIDE:
+            raise RulesError(f"{w}: offset ({dr}, {dc}) is larger than any board ({MAX_SIDE} x {MAX_SIDE} at most)")
         if cell[2] not in CHIPS:
             raise RulesError(f"{w}[2]: chip must be one of {', '.join(CHIPS)}, got {cell[2]!r}")
         if (dr, dc) in seen:
@@ -185,6 +192,9 @@ def condition_from_dict(d: Any, where: str) -> Condition:
     if anchors_in == "any":
         anchors: str | tuple[tuple[int, int], ...] = "any"
     elif isinstance(anchors_in, list):
+        if len(anchors_in) > MAX_SIDE * MAX_SIDE:
+            raise RulesError(f"{where}.anchors: {len(anchors_in)} anchors, more than any board has cells "
+                             f"({MAX_SIDE * MAX_SIDE} at most)")
         lst = []
         for i, a in enumerate(anchors_in):
             w = f"{where}.anchors[{i}]"
@@ -246,9 +256,13 @@ class RuleSet:
         rows, cols = _int(b["rows"], "board.rows"), _int(b["columns"], "board.columns")
         if rows < 1 or cols < 1:
             raise RulesError(f"board: size must be positive, got {rows} x {cols}")
+        if rows > MAX_SIDE or cols > MAX_SIDE:
+            raise RulesError(f"board: {rows} x {cols} is too large (at most {MAX_SIDE} rows and {MAX_SIDE} columns)")
         conds = d.get("conditions")
         if not isinstance(conds, list):
             raise RulesError("conditions: must be a list")
+        if len(conds) > MAX_CONDITIONS:
+            raise RulesError(f"conditions: {len(conds)} conditions, more than the {MAX_CONDITIONS} a file may hold")
         parsed = [condition_from_dict(c, f"conditions[{i}]") for i, c in enumerate(conds)]
         extra = {k: d[k] for k in d if k not in ("format", "board", "conditions")}
         return cls(parsed, rows, cols, extra)
@@ -261,15 +275,29 @@ class RuleSet:
 
     @classmethod
     def load(cls, path: str | Path) -> "RuleSet":
+        """Read and check a rules file; every error names the file and says what is wrong."""
+        path = Path(path)
         try:
-            text = Path(path).read_text()
+            if path.stat().st_size > MAX_FILE_BYTES:
+                raise RulesError(f"{path}: {path.stat().st_size} bytes is too large for a rules file "
+                                 f"(at most {MAX_FILE_BYTES})")
+            text = path.read_text()
+        except IsADirectoryError:
+            raise RulesError(f"{path}: is a directory, not a rules file") from None
         except OSError as e:
             raise RulesError(f"{path}: cannot read ({e.strerror})") from None
+        except UnicodeDecodeError:
+            raise RulesError(f"{path}: not a text file") from None
         try:
             data = json.loads(text)
         except json.JSONDecodeError as e:
             raise RulesError(f"{path}: not JSON (line {e.lineno}, column {e.colno}: {e.msg})") from None
-        return cls.from_dict(data)
+        except RecursionError:
+            raise RulesError(f"{path}: not JSON (nested too deeply)") from None
+        try:
+            return cls.from_dict(data)
+        except RulesError as e:
+            raise RulesError(f"{path}: {e}") from None
 
     def dumps(self) -> str:
         return json.dumps(self.to_dict(), indent=1)

@@ -247,3 +247,31 @@ def test_losers_round_trip_and_are_refused_with_winners():
     bad["conditions"][2]["losers"] = [3]
     with pytest.raises(RulesError, match=r"conditions\[2\].losers\[0\]: player must be 1 or 2"):
         RuleSet.from_dict(bad)
+
+
+def test_absurd_files_are_refused_at_once(tmp_path):
+    def rules_with(**change):
+        spec = json.loads(json.dumps(STANDARD))
+        for key, value in change.items():
+            spec[key] = value
+        return spec
+
+    for spec, words in ((rules_with(board={"rows": 100000, "columns": 7}), "too large"),
+                        (rules_with(conditions=STANDARD["conditions"] * 20), "more than the 64"),
+                        (rules_with(conditions=[{"name": "far", "winners": [1], "anchors": "any",
+                                                 "cells": [[0, 0, "own"], [0, 10 ** 9, "own"]]}]),
+                         "larger than any board"),
+                        (rules_with(conditions=[{"name": "many", "winners": [1], "cells": [[0, 0, "own"]],
+                                                 "anchors": [[0, 0]] * 100000}]), "more than any board has")):
+        with pytest.raises(RulesError, match=words):
+            RuleSet.from_dict(spec)
+    big = tmp_path / "big.json"
+    big.write_text(" " * (2 << 20))
+    with pytest.raises(RulesError, match=r"big.json: \d+ bytes is too large"):
+        RuleSet.load(big)
+    with pytest.raises(RulesError, match="is a directory"):
+        RuleSet.load(tmp_path)
+    deep = tmp_path / "deep.json"
+    deep.write_text("[" * 100000)
+    with pytest.raises(RulesError, match="deep.json: not JSON"):
+        RuleSet.load(deep)
