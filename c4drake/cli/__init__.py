@@ -20,6 +20,7 @@ COMMANDS: list[tuple[str, str]] = [
     ("c4drake.cli.scene", "add_parser"),
     ("c4drake.cli.check", "add_parser"),
     ("c4drake.cli.tree", "add_parser"),
+    ("c4drake.cli.match", "add_parser"),
 ]
 
 

@@ -11,28 +11,9 @@ import json
 import sys
 from pathlib import Path
 
+from c4drake.cli.args import positive_int, probability_below_half, seconds, seed
 from c4drake.game.rules import RuleSet
 from c4drake.search.levels import LEVEL_NAMES, parse_level
-
-
-def _positive(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {value}")
-    return value
-
-
-def _noise(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}") from None
-    if not 0.0 <= value < 0.5:
-        raise argparse.ArgumentTypeError(f"noise must be in [0, 0.5), got {value}")
-    return value
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -41,9 +22,9 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                                    "check against a simulated teacher; writes the learned rules.")
     p.add_argument("--truth", required=True, type=Path, help="the teacher's true rules file")
     p.add_argument("--out", required=True, type=Path, help="where to write the learned rules file")
-    p.add_argument("--seed", type=int, default=0, help="teacher's random seed (default 0)")
-    p.add_argument("--budget", type=_positive, default=15, help="most questions per condition (default 15)")
-    p.add_argument("--noise", type=_noise, default=0.0, help="chance the teacher answers a question wrongly")
+    p.add_argument("--seed", type=seed, default=0, help="teacher's random seed (default 0)")
+    p.add_argument("--budget", type=positive_int, default=15, help="most questions per condition (default 15)")
+    p.add_argument("--noise", type=probability_below_half, default=0.0, help="chance the teacher answers a question wrongly")
     p.add_argument("--report", type=Path, help="write a JSON report of the session here")
     p.add_argument("--quiet", action="store_true", help="do not print the transcript")
     p.set_defaults(func=_teach)
@@ -51,21 +32,21 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     e = sub.add_parser("experiment", help="the paper's experiments (variants, ablation, standard)")
     es = e.add_subparsers(dest="experiment", metavar="EXPERIMENT")
     v = es.add_parser("variants", help="random patterns taught from one demonstration, then random games")
-    v.add_argument("--patterns", type=_positive, default=50, help="random patterns (default 50)")
-    v.add_argument("--games", type=_positive, default=10, help="random games per pattern (default 10)")
-    v.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    v.add_argument("--patterns", type=positive_int, default=50, help="random patterns (default 50)")
+    v.add_argument("--games", type=positive_int, default=10, help="random games per pattern (default 10)")
+    v.add_argument("--seed", type=seed, default=0, help="random seed (default 0)")
     v.add_argument("--json", action="store_true", help="print one JSON object")
     v.set_defaults(func=_variants)
     a = es.add_parser("ablation", help="detection accuracy with each question type removed (paper's Table)")
-    a.add_argument("--games", type=_positive, default=30, help="random games per cell (default 30)")
-    a.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    a.add_argument("--games", type=positive_int, default=30, help="random games per cell (default 30)")
+    a.add_argument("--seed", type=seed, default=0, help="random seed (default 0)")
     a.add_argument("--json", action="store_true", help="print one JSON object")
     a.set_defaults(func=_ablation)
     s = es.add_parser("standard", help="the paper's first experiment: learn the standard game, play 10 games")
-    s.add_argument("--games", type=_positive, default=10, help="games per level (default 10)")
-    s.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    s.add_argument("--games", type=positive_int, default=10, help="games per level (default 10)")
+    s.add_argument("--seed", type=seed, default=0, help="random seed (default 0)")
     s.add_argument("--strong-level", default="5", choices=LEVEL_NAMES, help="the strong level to compare (default 5)")
-    s.add_argument("--strong-time", type=float, default=1.0, help="seconds per move at the strong level")
+    s.add_argument("--strong-time", type=seconds, default=1.0, help="seconds per move at the strong level")
     s.add_argument("--json", action="store_true", help="print one JSON object")
     s.set_defaults(func=_standard)
     e.set_defaults(func=lambda args: (e.print_help(), 0)[1])

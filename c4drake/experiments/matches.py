@@ -1,0 +1,84 @@
+"""Matches between two playing levels on any rule set (`c4drake match`).
+
+How strong is the robot on a game somebody taught it? Level A plays level B,
+yellow in games 0, 2, 4, ... and red in the others, each game from two
+opening moves drawn uniformly at random (from the seed), so that two
+deterministic levels do not replay one game. A lost game counts as *forced*
+when the engine proves that the position after the opening moves was already
+lost for A's side: no level could have saved it.
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import asdict, dataclass, field
+
+from c4drake.game.board import RED, YELLOW, Board, other
+from c4drake.game.match import opening, play_game
+from c4drake.game.rules import RuleSet
+from c4drake.search.engine import Engine
+from c4drake.search.levels import Level
+
+OPENING_PLIES = 2
+
+
+@dataclass
+class MatchResult:
+    """Level A's results against level B (the `--json` line: wins, losses, draws, games, forced)."""
+
+    wins: int = 0
+    losses: int = 0
+    draws: int = 0
+    games: int = 0
+    forced: int = 0
+    lost: list[str] = field(default_factory=list)  # "yellow: 3344..." per lost game, for reading
+
+    def to_json(self) -> dict[str, int]:
+        d = asdict(self)
+        d.pop("lost")
+        return d
+
+
+def _level_chooser(engine: Engine, level: Level, time_limit: float, rng: random.Random):
+    def choose(board: Board, player: int) -> int:
+        return int(engine.choose(board, player, level=level, time_limit=time_limit, rng=rng).column)
+    return choose
+
+
+def lost_from_the_start(engine: Engine, board: Board, side: int, prove_time: float) -> bool:
+    """Whether the engine proves, within ``prove_time``, that ``side`` cannot avoid losing from
+    ``board`` (yellow to move after the opening moves)."""
+    to_move = YELLOW if sum(board.heights) % 2 == 0 else RED
+    result = engine.solve(board, to_move, prove_time)
+    if not result.exact or result.value is None:
+        return False
+    return result.value == (-1 if to_move == side else 1)
+
+
+def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, time_limit: float = 1.0,
+               seed: int = 0, prove_time: float = 10.0) -> MatchResult:
+    """``games`` games of ``level_a`` against ``level_b`` (see the module docstring)."""
+    openings = random.Random(seed)
+    engines = {"a": Engine(rules), "b": Engine(rules)}
+    noise = {"a": random.Random(seed * 2 + 1), "b": random.Random(seed * 2 + 2)}
+    result = MatchResult()
+    for g in range(games):
+        side_a = YELLOW if g % 2 == 0 else RED
+        a = _level_chooser(engines["a"], level_a, time_limit, noise["a"])
+        b = _level_chooser(engines["b"], level_b, time_limit, noise["b"])
+        played = play_game(rules, {side_a: opening(openings, OPENING_PLIES, a),
+                                   other(side_a): opening(openings, OPENING_PLIES, b)})
+        result.games += 1
+        if played.outcome == 0 or played.outcome is None:
+            result.draws += 1
+        elif played.outcome == side_a:
+            result.wins += 1
+        else:
+            result.losses += 1
+            result.lost.append(f"{'yellow' if side_a == YELLOW else 'red'}: {played.moves}")
+            if len(played.moves) <= OPENING_PLIES:  # decided by the random opening itself
+                result.forced += 1
+                continue
+            start = Board.from_moves(played.moves[:OPENING_PLIES], rules.rows, rules.columns)
+            if lost_from_the_start(engines["a"], start, side_a, prove_time):
+                result.forced += 1
+    return result
