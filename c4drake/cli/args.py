@@ -72,5 +72,5 @@ def probability_below_half(text: str) -> float:
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}") from None
     if not 0.0 <= value < 0.5:
-        raise argparse.ArgumentTypeError(f"must be in [0, 0.5), got {text}")
+        raise argparse.ArgumentTypeError(f"noise must be in [0, 0.5), got {text}")
     return value
