@@ -64,8 +64,8 @@ def seconds(text: str) -> float:
     return value
 
 
-def probability_below_half(text: str) -> float:
-    """A chance in [0, 0.5): a teacher wrong more often than not could not teach."""
+def teacher_noise(text: str) -> float:
+    """A simulated teacher's chance of a wrong answer, in [0, 0.5): one wrong more often than not could not teach."""
     t = _number_text(text)
     try:
         value = float(t)

@@ -11,7 +11,7 @@ import json
 import sys
 from pathlib import Path
 
-from c4drake.cli.args import positive_int, probability_below_half, seconds, seed
+from c4drake.cli.args import positive_int, teacher_noise, seconds, seed
 from c4drake.game.rules import RuleSet
 from c4drake.search.levels import LEVEL_NAMES, parse_level
 
@@ -24,7 +24,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", required=True, type=Path, help="where to write the learned rules file")
     p.add_argument("--seed", type=seed, default=0, help="teacher's random seed (default 0)")
     p.add_argument("--budget", type=positive_int, default=15, help="most questions per condition (default 15)")
-    p.add_argument("--noise", type=probability_below_half, default=0.0, help="chance the teacher answers a question wrongly")
+    p.add_argument("--noise", type=teacher_noise, default=0.0, help="chance the teacher answers a question wrongly")
     p.add_argument("--report", type=Path, help="write a JSON report of the session here")
     p.add_argument("--quiet", action="store_true", help="do not print the transcript")
     p.set_defaults(func=_teach)
