@@ -40,25 +40,11 @@ import numpy as np
 from c4drake.game.board import EMPTY, NAME, RED, YELLOW, Board, other
 from c4drake.game.gametree import Branch, GameTree, board_to_branch, is_legal_stacks
 from c4drake.game.rules import Condition, RuleSet, bit
-from c4drake.game.words import LINE_PHRASES, line_name, number_word
-from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, Evaluation, VersionSpace
+from c4drake.learn.hypotheses import ANY, BOTH, PRIOR_EMPTY, ROW, SHOWN, Evaluation, VersionSpace
+from c4drake.learn.wording import cell_words, describe, noun_at, shape_name, shift_words, unconfirmed
 
 ALL: tuple[str, ...] = ("p1_count", "p1_translation", "p2_actions", "either_actions", "colour")
-KIND_WORDS = {"p1_count": "which yellow chips are needed", "p1_translation": "where the pattern may be placed",
-              "p2_actions": "which red chips matter", "either_actions": "which empty cells must stay empty",
-              "colour": "whether red wins the same way"}
-
 Cell = tuple[int, int]
-
-
-def cell_words(cells: Iterable[Cell], limit: int = 6) -> str:
-    cells = sorted(cells)
-    words = [f"row {r}, column {c}" for r, c in cells[:limit]]
-    if len(cells) > limit:
-        words.append(f"{len(cells) - limit} more")
-    if len(words) <= 1:
-        return "".join(words)
-    return "; ".join(words[:-1]) + " and " + words[-1]
 
 
 @dataclass
@@ -659,9 +645,9 @@ class ConditionLearner:
                 if board is not None:
                     words = []
                     if removed:
-                        words.append(f"I took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
+                        words.append(f"I took away {noun_at('red chip', removed)}")
                     if turned:
-                        words.append(f"I changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
+                        words.append(f"I changed {noun_at('red chip', turned)} into yellow")
                     q = self._question(("p2_actions",), board, YELLOW, " and ".join(words), ("red", key))
                 built[key] = q
             return built[key]
@@ -818,12 +804,12 @@ class ConditionLearner:
             if removed or turned:
                 kinds.append("p2_actions")
             if removed:
-                words.append(f"took away the red chip{'s' if len(removed) > 1 else ''} at {cell_words(removed)}")
+                words.append(f"took away {noun_at('red chip', removed)}")
             if turned:
-                words.append(f"changed the red chip{'s' if len(turned) > 1 else ''} at {cell_words(turned)} into yellow")
+                words.append(f"changed {noun_at('red chip', turned)} into yellow")
             if fill:
                 kinds.insert(0, "either_actions")
-                words.append(f"dropped chips into the empty cell{'s' if len(fill) > 1 else ''} at {cell_words(fill)}"
+                words.append(f"dropped chips into {noun_at('empty cell', fill)}"
                              + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
             text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
             q = self._question(tuple(kinds), board, YELLOW, text, ("clean", xs, tuple(reds), (dr, dc)),
@@ -1079,23 +1065,8 @@ class ConditionLearner:
     def describe(self) -> str:
         """The condition in words, e.g. "four yellow chips in a column, anywhere; red wins the same way"."""
         t, w, _ = self._hypothesis()
-        cells, (ar, ac) = self._result_cells()
-        own = [(dr, dc) for dr, dc, k in cells if k == "own"]
-        oth = [(dr, dc) for dr, dc, k in cells if k == "other"]
-        emp = [(dr, dc) for dr, dc, k in cells if k == "empty"]
-        shape = line_shape(own) if not oth else None
-        if shape:
-            what = f"{number_word(len(own))} yellow chip{'s' if len(own) > 1 else ''} {shape}"
-        else:
-            what = (f"{number_word(len(own))} yellow and {number_word(len(oth))} red chip"
-                    f"{'s' if len(own) + len(oth) > 1 else ''} in the pattern shown"
-                    if oth else f"{number_word(len(own))} yellow chips in the pattern shown")
-        if emp:
-            what += f", with {number_word(len(emp))} empty cell{'s' if len(emp) > 1 else ''} beside them"
-        where = {ANY: "anywhere", SHOWN: f"only where shown (from row {ar}, column {ac})",
-                 ROW: f"anywhere along row {ar}", COLUMN: f"anywhere along column {ac}"}[t]
-        who = "red wins the same way" if w == BOTH else "only yellow wins this way"
-        return f"{what}, {where}; {who}"
+        cells, anchor = self._result_cells()
+        return describe(cells, anchor, t, w)
 
     def example_board(self) -> Board:
         """A legal board that the learned condition calls a yellow win (the pattern where shown)."""
@@ -1111,43 +1082,7 @@ class ConditionLearner:
 
     def unconfirmed(self) -> list[str]:
         """What the questions did not settle (the most specific reading was kept)."""
-        out = []
-        for i, p in enumerate(self.vs.cells):
-            if self.vs.bit_status(i) == "open":
-                colour = "yellow" if i < len(self.yellow) else "red"
-                out.append(f"whether the {colour} chip at {cell_words([p])} matters")
-        parts = self.vs.open_parts()
-        if parts["T"]:
-            out.append("where the pattern may be placed")
-        if parts["W"]:
-            out.append("whether red wins the same way")
-        if self.e_open and "either_actions" in self.types:
-            out.append(f"whether the empty cells at {cell_words(self.e_open)} must stay empty")
-        return out
-
-
-def shift_words(dr: int, dc: int) -> str:
-    parts = []
-    if dc:
-        parts.append(f"{abs(dc)} column{'s' if abs(dc) > 1 else ''} to the {'right' if dc > 0 else 'left'}")
-    if dr:
-        parts.append(f"{abs(dr)} row{'s' if abs(dr) > 1 else ''} {'up' if dr > 0 else 'down'}")
-    return " and ".join(parts)
-
-
-def line_shape(own: list[Cell]) -> str | None:
-    """'in a row' / 'in a column' / 'on a diagonal' / 'on an anti-diagonal' for evenly spaced lines."""
-    if len(own) < 2:
-        return "alone" if own else None
-    name = line_name(own)
-    return LINE_PHRASES[name] if name else None
-
-
-def shape_name(cells: Sequence[tuple[int, int, str]]) -> str:
-    own = [(dr, dc) for dr, dc, k in cells if k == "own"]
-    if len(own) == len(cells):
-        return line_name(own) or "pattern"
-    return "pattern"
+        return unconfirmed(self.vs, self.e_open, "either_actions" in self.types)
 
 
 __all__ = ["ALL", "Question", "ConditionLearner"]

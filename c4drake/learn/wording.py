@@ -1,0 +1,101 @@
+"""The learner's phrases: what a question changed, the learned condition in words,
+and what the questions left open.
+
+Numbers, line names and plurals come from :mod:`c4drake.game.words`, so the
+learner says them as the engine and the dialogue do.
+"""
+from __future__ import annotations
+
+from typing import Collection, Iterable, Sequence
+
+from c4drake.game.words import LINE_PHRASES, line_name, number_word, plural
+from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, ROW, SHOWN, Cell, VersionSpace
+
+# what each question type asks about
+KIND_WORDS = {"p1_count": "which yellow chips are needed", "p1_translation": "where the pattern may be placed",
+              "p2_actions": "which red chips matter", "either_actions": "which empty cells must stay empty",
+              "colour": "whether red wins the same way"}
+
+
+def cell_words(cells: Iterable[Cell], limit: int = 6) -> str:
+    """'row 0, column 1; row 0, column 2 and row 1, column 1', at most ``limit`` cells named."""
+    cells = sorted(cells)
+    words = [f"row {r}, column {c}" for r, c in cells[:limit]]
+    if len(cells) > limit:
+        words.append(f"{len(cells) - limit} more")
+    if len(words) <= 1:
+        return "".join(words)
+    return "; ".join(words[:-1]) + " and " + words[-1]
+
+
+def noun_at(noun: str, cells: Collection[Cell]) -> str:
+    """'the red chip at row 0, column 2', 'the empty cells at ...'."""
+    return f"the {noun}{'s' if len(cells) > 1 else ''} at {cell_words(cells)}"
+
+
+def shift_words(dr: int, dc: int) -> str:
+    """'2 columns to the right and 1 row up'."""
+    parts = []
+    if dc:
+        parts.append(f"{abs(dc)} column{'s' if abs(dc) > 1 else ''} to the {'right' if dc > 0 else 'left'}")
+    if dr:
+        parts.append(f"{abs(dr)} row{'s' if abs(dr) > 1 else ''} {'up' if dr > 0 else 'down'}")
+    return " and ".join(parts)
+
+
+def line_shape(own: list[Cell]) -> str | None:
+    """'in a row' / 'in a column' / 'on a diagonal' / 'on an anti-diagonal' for evenly spaced lines."""
+    if len(own) < 2:
+        return "alone" if own else None
+    name = line_name(own)
+    return LINE_PHRASES[name] if name else None
+
+
+def shape_name(cells: Sequence[tuple[int, int, str]]) -> str:
+    """A learned condition's name: its line when it is one line of yellow chips, else 'pattern'."""
+    own = [(dr, dc) for dr, dc, k in cells if k == "own"]
+    if len(own) == len(cells):
+        return line_name(own) or "pattern"
+    return "pattern"
+
+
+def describe(cells: Sequence[tuple[int, int, str]], anchor: Cell, placement: int, winners: int) -> str:
+    """A condition in words, e.g. "four yellow chips in a column, anywhere; red wins the same way".
+
+    ``cells`` are relative to ``anchor`` (where the demonstration has them);
+    ``placement`` and ``winners`` are the hypothesis's T and W classes."""
+    ar, ac = anchor
+    own = [(dr, dc) for dr, dc, k in cells if k == "own"]
+    oth = [(dr, dc) for dr, dc, k in cells if k == "other"]
+    emp = [(dr, dc) for dr, dc, k in cells if k == "empty"]
+    shape = line_shape(own) if not oth else None
+    if shape:
+        what = f"{plural(len(own), 'yellow chip')} {shape}"
+    else:
+        what = (f"{number_word(len(own))} yellow and {number_word(len(oth))} red chip"
+                f"{'s' if len(own) + len(oth) > 1 else ''} in the pattern shown"
+                if oth else f"{number_word(len(own))} yellow chips in the pattern shown")
+    if emp:
+        what += f", with {plural(len(emp), 'empty cell')} beside them"
+    where = {ANY: "anywhere", SHOWN: f"only where shown (from row {ar}, column {ac})",
+             ROW: f"anywhere along row {ar}", COLUMN: f"anywhere along column {ac}"}[placement]
+    who = "red wins the same way" if winners == BOTH else "only yellow wins this way"
+    return f"{what}, {where}; {who}"
+
+
+def unconfirmed(vs: VersionSpace, open_empties: set[Cell], empties_asked: bool) -> list[str]:
+    """What the questions did not settle: chips in doubt, placement, winners and, where
+    empty cells were asked about (``empties_asked``), the ``open_empties`` still in doubt."""
+    out = []
+    for i, p in enumerate(vs.cells):
+        if vs.bit_status(i) == "open":
+            colour = "yellow" if i < vs.ny else "red"
+            out.append(f"whether the {colour} chip at {cell_words([p])} matters")
+    parts = vs.open_parts()
+    if parts["T"]:
+        out.append(KIND_WORDS["p1_translation"])
+    if parts["W"]:
+        out.append(KIND_WORDS["colour"])
+    if open_empties and empties_asked:
+        out.append(f"whether the empty cells at {cell_words(open_empties)} must stay empty")
+    return out
