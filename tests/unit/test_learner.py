@@ -18,6 +18,7 @@ from c4drake.experiments.variants import random_pattern
 from c4drake.game.board import RED, YELLOW, Board
 from c4drake.game.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position
 from c4drake.game.rules import Condition, RuleSet, standard
+from c4drake.learn.composer import Composer
 from c4drake.learn.learner import ALL, ConditionLearner, Question
 from c4drake.learn.session import learn_condition, teach
 from c4drake.learn.teacher import SimulatedTeacher, same_meaning
@@ -258,8 +259,8 @@ def test_teach_command_writes_rules_and_report(tmp_path) -> None:
 
 def _forget(learner: ConditionLearner) -> None:
     """Drop everything the learner remembers between questions (layouts, answers, legality)."""
-    for memo in (learner._layouts, learner._composed, learner._frames, learner._random,
-                 learner._other_matches, learner._known_wins, learner._legal, learner.vs._answers):
+    learner.composer.forget()
+    for memo in (learner._other_matches, learner.vs._answers):
         memo.clear()
     learner.vs._alive_key = None
 
@@ -305,21 +306,21 @@ def _random_request(rng: random.Random) -> tuple[dict, list]:
 
 def test_layouts_refused_from_counts_alone_are_really_impossible() -> None:
     """``_cannot_lay_out`` only refuses layouts that ``_layout`` cannot build, and every layout
-    holds what ``_sure_grid`` says all of them hold: the shortcuts change no question."""
-    learner = ConditionLearner(Board.from_text(["......."] * 5 + ["YYYY..."]))
+    holds what ``sure_grid`` says all of them hold: the shortcuts change no question."""
+    composer = Composer(6, 7, None)
     rng = random.Random(3)
     refused = built = 0
     for _ in range(300):
         assign, clear = _random_request(rng)
         key, clear_key = tuple(sorted(assign.items())), tuple(sorted(set(clear)))
-        sure = learner._sure_grid(assign, clear)
-        boards = [learner._layout(assign, clear, 0, -1, rng.randint(0, 2), random.Random(k), rng.random() < 0.5)
+        sure = composer.sure_grid(assign, clear)
+        boards = [composer._layout(assign, clear, 0, -1, rng.randint(0, 2), random.Random(k), rng.random() < 0.5)
                   for k in range(3)]
         for support in (0, YELLOW, RED):
             for pairs in range(4):
                 for lead in (False, True):
-                    board = learner._layout(assign, clear, 0, support, pairs, None, lead)
-                    if learner._cannot_lay_out(assign, key, clear, clear_key, support, pairs, lead):
+                    board = composer._layout(assign, clear, 0, support, pairs, None, lead)
+                    if composer._cannot_lay_out(assign, key, clear, clear_key, support, pairs, lead):
                         assert board is None, (assign, clear, support, pairs, lead)
                         refused += 1
                     boards.append(board)
