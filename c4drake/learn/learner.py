@@ -40,6 +40,7 @@ from c4drake.game.board import EMPTY, NAME, RED, YELLOW, Board, other
 from c4drake.game.gametree import Branch, GameTree, board_to_branch
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.learn.composer import Composer
+from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import ANY, BOTH, PRIOR_EMPTY, ROW, SHOWN, Evaluation, VersionSpace
 from c4drake.learn.wording import cell_words, describe, noun_at, shape_name, shift_words, unconfirmed
 
@@ -110,58 +111,16 @@ class ConditionLearner:
         self.vs = VersionSpace(self.yellow, self.red, self.rows, self.columns,
                                fix_yellow="p1_count" not in self.types, fix_red="p2_actions" not in self.types,
                                fix_shown="p1_translation" not in self.types, fix_colour="colour" not in self.types)
-        self.empties = self._candidate_empties()
-        self.e_out: set[Cell] = set()
-        self.e_req: set[Cell] = set()
-        self.pools: list[set[Cell]] = []
-        if "either_actions" not in self.types:
-            self.e_req = set(self.empties)
-        self._normalise_empties()
+        self.empties = EmptyCells(demo, asked="either_actions" in self.types)
         self.history: list[tuple[Question, bool]] = []
         self._h1_log: list[tuple] = []
         self._joint: list[tuple] = []
         self._asked_forms: set[tuple[frozenset, frozenset, tuple[int, int] | None]] = set()
-        self.contradictions = 0
+        self._contradicted = 0
         self._reask: Question | None = None
-        self._recheck_pool: frozenset | None = None
         self._pending: Question | None = None
         self._other_matches: dict[tuple, list[np.ndarray]] = {}
         self.composer = Composer(self.rows, self.columns, self.known)
-
-    # -- the candidate empty cells ------------------------------------------------
-    def _candidate_empties(self) -> list[Cell]:
-        """Empty cells of the chips' bounding box grown by one cell left, right and up."""
-        chips = self.demo.chips()
-        r1 = max(r for r, _ in chips) + 1
-        c0, c1 = min(c for _, c in chips) - 1, max(c for _, c in chips) + 1
-        return [(r, c) for r in range(0, min(r1, self.rows - 1) + 1) for c in range(max(c0, 0), min(c1, self.columns - 1) + 1)
-                if self.demo[r, c] == EMPTY]
-
-    @property
-    def e_open(self) -> set[Cell]:
-        return set(self.empties) - self.e_out - self.e_req
-
-    def _normalise_empties(self) -> None:
-        """Resolve pools, and drop cells whose emptiness gravity already implies."""
-        changed = True
-        while changed:
-            changed = False
-            keep = []
-            for pool in self.pools:
-                live = pool - self.e_out
-                if live & self.e_req:
-                    changed = True
-                    continue
-                if len(live) == 1:
-                    self.e_req |= live
-                    changed = True
-                    continue
-                keep.append(pool)
-            self.pools = keep
-            for r, c in list(self.e_open):
-                if any((rr, c) in self.e_req for rr in range(r)):
-                    self.e_out.add((r, c))
-                    changed = True
 
     def _demo_assign(self) -> dict[Cell, int]:
         return {p: YELLOW for p in self.yellow} | {p: RED for p in self.red}
@@ -196,11 +155,6 @@ class ConditionLearner:
         return Question(kind=kinds[0], branch=board_to_branch(board), board=board, player=player,
                         calls=self._calls(board, shift), text=f"Is this a win for {NAME[player]}?",
                         change=change, kinds=kinds, form=form, empty_test=frozenset(empty_test))
-
-    # -- evaluation helpers -----------------------------------------------------------
-    def _evaluate(self, board: Board, player: int) -> Evaluation:
-        low = sorted(self.e_req)
-        return self.vs.evaluate(board, player, low, sorted(self.e_open))
 
     # -- candidate questions ---------------------------------------------------------
     def _live_chips(self) -> dict[Cell, int]:
@@ -255,9 +209,9 @@ class ConditionLearner:
                     assign[(r + dr, c + dc)] = other(v) if swap else v
                 # the open empty cells travel with the pattern and stay empty, so that the
                 # answer says where the pattern may go whatever those cells turn out to need
-                if len(moved(self.e_open, dr, dc)) < len(self.e_open):
+                if len(moved(self.empties.open, dr, dc)) < len(self.empties.open):
                     continue
-                clear = moved(self.e_req, dr, dc) + moved(self.e_open, dr, dc)
+                clear = moved(self.empties.required, dr, dc) + moved(self.empties.open, dr, dc)
                 if (dr, dc) != (0, 0):
                     clear += [p for p in self.yellow if p not in assign]
                 board = self.composer.compose(assign, clear, variant, player=RED if swap else YELLOW)
@@ -292,12 +246,12 @@ class ConditionLearner:
             for dr, dc in offsets:
                 assign = {(r + dr, c + dc): v for (r, c), v in self._demo_assign().items()}
                 assign[(p[0] + dr, p[1] + dc)] = RED
-                moved = [(r + dr, c + dc) for r, c in self.empties
+                moved = [(r + dr, c + dc) for r, c in self.empties.cells
                          if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
-                req = [(r + dr, c + dc) for r, c in self.e_req]
-                if any(not (0 <= r < self.rows and 0 <= c < self.columns) for r, c in assign) or len(req) < len(self.e_req):
+                req = [(r + dr, c + dc) for r, c in self.empties.required]
+                if any(not (0 <= r < self.rows and 0 <= c < self.columns) for r, c in assign) or len(req) < len(self.empties.required):
                     continue
-                opened = [q for q in moved if (q[0] - dr, q[1] - dc) in self.e_open]
+                opened = [q for q in moved if (q[0] - dr, q[1] - dc) in self.empties.open]
                 board = self.composer.compose(assign, req, variant, soft_clear=opened)
                 if board is not None:
                     where = "" if (dr, dc) == (0, 0) else " (on a copy moved " + shift_words(dr, dc) + ")"
@@ -321,7 +275,7 @@ class ConditionLearner:
             if key not in built:
                 assign = self._demo_assign()
                 removed, turned = self._red_change(assign, group)
-                board = self.composer.compose(assign, sorted(self.e_req), variant, soft_clear=sorted(self.e_open))
+                board = self.composer.compose(assign, sorted(self.empties.required), variant, soft_clear=sorted(self.empties.open))
                 q = None
                 if board is not None:
                     words = []
@@ -354,24 +308,6 @@ class ConditionLearner:
                 q = build([p])
                 if q is not None:
                     yield q, variant
-
-    def _empty_tests(self) -> list[frozenset]:
-        """Sets of open empty cells to fill, largest first: everything (expected yes), else
-        halves and quarters of it; when a "no" left a pool, halves of the smallest pool."""
-        if "either_actions" not in self.types or not self.e_open:
-            return []
-        if self._recheck_pool is not None:
-            return [self._recheck_pool]
-        pools = sorted((p - self.e_out for p in self.pools), key=len)
-        cells = sorted(pools[0] if pools else self.e_open)
-        tests = [] if pools else [frozenset(cells)]
-        for parts in (2, 4, len(cells)):
-            size = -(-len(cells) // parts)
-            for k in range(0, len(cells), size):
-                chunk = frozenset(cells[k:k + size])
-                if chunk not in tests and len(chunk) < len(cells):
-                    tests.append(chunk)
-        return tests
 
     def _fill_colours(self, fill: set[Cell], v: int) -> dict[Cell, int]:
         """Colours for the filled cells: all red, all yellow, by row or column parity, or
@@ -407,7 +343,7 @@ class ConditionLearner:
         """The combined "clean" questions worth building, in the order they are tried:
         (parts, cells filled, red chips taken away, offset, cells filled with gravity).
         ``parts`` (how many question types the board tests at once) ranks them first."""
-        tests = self._empty_tests() or [frozenset()]
+        tests = self.empties.tests() or [frozenset()]
         ny = len(self.yellow)
         open_red = [p for i, p in enumerate(self.red) if self.vs.bit_status(ny + i) == "open"] \
             if "p2_actions" in self.types else []
@@ -419,7 +355,7 @@ class ConditionLearner:
                 by_kind.setdefault(0 if t[0] == 0 else 1 if t[1] == 0 else 2, t)
             offsets = [by_kind[k] for k in (2, 1, 0) if k in by_kind] + offsets
         # a hypothesis that matches inside the pattern itself spoils every such board: skip
-        _, inside = self.vs.evaluate_at(self.composer.with_supports(chips), YELLOW, sorted(self.e_req), (0, 0))
+        _, inside = self.vs.evaluate_at(self.composer.with_supports(chips), YELLOW, sorted(self.empties.required), (0, 0))
         if (inside[:, None, :] & self.vs.alive).any():
             return []
         plans = []
@@ -431,13 +367,13 @@ class ConditionLearner:
                     fill = set(x)
                     for r, c in list(fill):  # gravity: open cells under a filled cell are filled too
                         for rr in range(r):
-                            if (rr, c) in self.e_open:
+                            if (rr, c) in self.empties.open:
                                 fill.add((rr, c))
-                    if any((rr, c) in self.e_req for r, c in fill for rr in range(r)):
+                    if any((rr, c) in self.empties.required for r, c in fill for rr in range(r)):
                         continue
                     xs = frozenset(fill)
                     if any(not (0 <= r + dr < self.rows and 0 <= c + dc < self.columns)
-                           for r, c in set(self.e_req) | self.e_open):
+                           for r, c in set(self.empties.required) | self.empties.open):
                         continue
                     if any(xs >= fx and frozenset(reds) >= fr and (fo is None or fo == (dr, dc) or (dr, dc) != (0, 0))
                            for fx, fr, fo in self._asked_forms):
@@ -453,7 +389,7 @@ class ConditionLearner:
         I put it" AND "none of the filled cells had to stay empty"."""
         dr, dc = at
         chips = self._live_chips()
-        e_req = tuple(sorted(self.e_req))
+        e_req = tuple(sorted(self.empties.required))
         alive_sets = self.vs.alive_sets()
 
         def clean(b: Board | np.ndarray) -> bool:
@@ -469,7 +405,7 @@ class ConditionLearner:
             removed, turned = self._red_change(base, reds)
             base |= self._fill_colours(fill, v) if fill else {}
             assign = {(r + dr, c + dc): val for (r, c), val in base.items()}
-            clear = [(r + dr, c + dc) for r, c in (self.e_open - fill) | self.e_req]
+            clear = [(r + dr, c + dc) for r, c in (self.empties.open - fill) | self.empties.required]
             if (dr, dc) != (0, 0):
                 clear += [p for p in self.yellow if p not in assign]
             if not clean(self.composer.sure_grid(assign, clear)):
@@ -530,7 +466,7 @@ class ConditionLearner:
                     order += 1
                     if self.composer.known_win(q.board, q.player):
                         continue
-                    ev = self._evaluate(q.board, q.player)
+                    ev = self.empties.evaluate(self.vs, q.board, q.player)
                     # read as if the open empty cells do not matter (the prior); every answer is
                     # read again whenever the empty cells' group tests settle more of them
                     gone_if_yes = alive & ~ev.low
@@ -561,7 +497,7 @@ class ConditionLearner:
         question wins as when all are built."""
         alive = self.vs.alive
         total = self.vs.mass(alive)
-        e_req = sorted(self.e_req)
+        e_req = sorted(self.empties.required)
         plans = self._clean_plans()
         for level in sorted({plan[0] for plan in plans}, reverse=True):
             out: list[_Candidate] = []
@@ -577,12 +513,12 @@ class ConditionLearner:
                     if not (alive & ans).any():
                         continue
                     gain = self.vs.mass(base_no) / total
-                elif x and self._empty_splits(x):
+                elif x and self.empties.splits(x):
                     gain = 0.0
                 else:
                     continue
-                p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.e_open)
-                if self.pools or self._recheck_pool is not None:
+                p_no = 1 - (1 - PRIOR_EMPTY) ** len(x & self.empties.open)
+                if self.empties.pools or self.empties.recheck is not None:
                     p_no = 0.5
                 assert parts == int(bool(x)) + int(at != (0, 0)) + int("p2_actions" in q.kinds)
                 q.base = ans
@@ -591,10 +527,10 @@ class ConditionLearner:
                 return out
         return []
 
-    def _empty_splits(self, x: frozenset) -> bool:
-        if not (x & self.e_open):
-            return False
-        return all((p - self.e_out - x) for p in self.pools) or self._recheck_pool is not None
+    @property
+    def contradictions(self) -> int:
+        """Answers that contradicted every remaining hypothesis or an earlier group test."""
+        return self._contradicted + self.empties.contradictions
 
     # -- the session ---------------------------------------------------------------------
     def next_question(self) -> Question | None:
@@ -627,9 +563,9 @@ class ConditionLearner:
             pure_empty = not (self.vs.alive & ~base).any()
             self._h1_log.append(("clean", question.board, question.player, question.at, x, yes))
             if yes:
-                self._answer_empty_state(x, True)
+                self.empties.answer(x, True)
             elif pure_empty and x:
-                self._answer_empty_state(x, False)
+                self.empties.answer(x, False)
             elif x:
                 self._joint.append(self._h1_log[-1])  # "no": the pattern failed, or a filled cell mattered
                 # where the placement is settled a "no" holds for every offset, else only for this one
@@ -647,7 +583,7 @@ class ConditionLearner:
             self._reask = question
         if self.vs.min_miss() > before:
             # this answer contradicts every remaining hypothesis: ask it again another way
-            self.contradictions += 1
+            self._contradicted += 1
             self._reask = question
 
     def _record(self, entry: tuple) -> None:
@@ -655,13 +591,13 @@ class ConditionLearner:
         as currently known (required ones must be empty, open ones are taken not to matter)."""
         kind, board, player, at, x, yes = entry
         if kind == "plain":
-            ev = self._evaluate(board, player)
+            ev = self.empties.evaluate(self.vs, board, player)
             self.vs.miss += ~ev.low if yes else ev.low
             return
-        ans, _ = self.vs.evaluate_at(board, player, sorted(self.e_req), at)
+        ans, _ = self.vs.evaluate_at(board, player, sorted(self.empties.required), at)
         if yes:
             self.vs.miss += ~ans
-        elif not (x - self.e_out):
+        elif not (x - self.empties.out):
             self.vs.miss += ans  # the filled cells are known not to matter: the pattern itself failed
 
     def _resolve_joint(self) -> None:
@@ -671,13 +607,13 @@ class ConditionLearner:
             changed = False
             for entry in list(self._joint):
                 _, board, player, at, x, _ = entry
-                if not (x - self.e_out):
+                if not (x - self.empties.out):
                     self._joint.remove(entry)  # _record now counts it against the pattern
                     continue
-                ans, _ = self.vs.evaluate_at(board, player, sorted(self.e_req), at)
+                ans, _ = self.vs.evaluate_at(board, player, sorted(self.empties.required), at)
                 if not (self.vs.alive & ~ans).any():
                     self._joint.remove(entry)
-                    self._answer_empty_state(x, False)
+                    self.empties.answer(x, False)
                     self._recompute()
                     changed = True
 
@@ -687,28 +623,6 @@ class ConditionLearner:
         for entry in self._h1_log:
             self._record(entry)
 
-    def _answer_empty_state(self, x: frozenset, yes: bool) -> None:
-        if self._recheck_pool is not None:
-            pool = self._recheck_pool
-            self._recheck_pool = None
-            if yes:
-                return  # the earlier "no" was the odd one out
-            self.e_out -= pool
-            self.pools.append(set(pool))
-            self._normalise_empties()
-            return
-        if yes:
-            self.e_out |= x & self.e_open
-            for pool in self.pools:
-                if not (pool - self.e_out) and not (pool & self.e_req):
-                    self.contradictions += 1
-                    self._recheck_pool = frozenset(pool)
-                    self.pools.remove(pool)
-                    break
-        else:
-            self.pools.append(set(x & self.e_open))
-        self._normalise_empties()
-
     # -- results ----------------------------------------------------------------------------
     def _hypothesis(self) -> tuple[int, int, int]:
         return self.vs.pick(general=False)
@@ -717,7 +631,7 @@ class ConditionLearner:
         t, w, s = self._hypothesis()
         chips = [(p, "own" if i < len(self.yellow) else "other")
                  for i, p in enumerate(self.vs.cells) if (s >> i) & 1]
-        empties = sorted(self.e_req | self.e_open)
+        empties = sorted(self.empties.required | self.empties.open)
         empty_set = set(empties)
         empties = [p for p in empties if (p[0] - 1, p[1]) not in empty_set]  # gravity implies the rest
         anchor = min(p for p, kind in chips if kind == "own")
@@ -763,7 +677,7 @@ class ConditionLearner:
 
     def unconfirmed(self) -> list[str]:
         """What the questions did not settle (the most specific reading was kept)."""
-        return unconfirmed(self.vs, self.e_open, "either_actions" in self.types)
+        return unconfirmed(self.vs, self.empties.open, "either_actions" in self.types)
 
 
 __all__ = ["ALL", "Question", "ConditionLearner"]
