@@ -22,7 +22,7 @@ from c4drake.game.gametree import is_legal_stacks
 from c4drake.game.rules import RuleSet, bit
 from c4drake.learn.hypotheses import Cell
 
-Assign = dict[Cell, int]
+Assign = dict[Cell, int]  # a request: the colour wanted in each cell (EMPTY: keep it empty)
 
 
 @dataclass(frozen=True)
@@ -52,15 +52,50 @@ class _RandomLayouts:
     made: list[Board | None] = field(default_factory=list)
 
 
+def column_tops(assign: Assign, rows: int, cols: int) -> list[int] | None:
+    """Row of the highest chip asked for in each column (-1: none), or None when a
+    cell is off the board: what both the count check and the layout start from."""
+    if any(not (0 <= r < rows and 0 <= c < cols) for r, c in assign):
+        return None
+    tops = [-1] * cols
+    for (r, c), v in assign.items():
+        if v and r > tops[c]:
+            tops[c] = r
+    return tops
+
+
+def request_frame(assign: Assign, keep_clear: list[Cell], rows: int, cols: int) -> Frame | None:
+    """The request's ``Frame``, or None when no layout can hold it."""
+    tops = column_tops(assign, rows, cols)
+    if tops is None:
+        return None
+    supports = 0
+    for c in range(cols):
+        for r in range(tops[c]):
+            v = assign.get((r, c))
+            if v is None:
+                supports += 1
+            elif v == EMPTY:
+                return None
+    clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
+    room = 0
+    for c in range(cols):
+        r = tops[c] + 1
+        while r < rows and (r, c) not in clear:
+            r += 1
+        room += r - tops[c] - 1
+    ny = sum(1 for v in assign.values() if v == YELLOW)
+    nr = sum(1 for v in assign.values() if v == RED)
+    return Frame(ny, nr, supports, room)
+
+
 def clutter(board: Board, assign: Assign) -> int:
     """How many same-colour 2x2 blocks and lines of three the filler chips take
     part in: a person's unlearned ways to win hide in such shapes."""
     g = board.grid
     rows, cols = board.rows, board.columns
-    tops = [-1] * cols
-    for (r, c), v in assign.items():
-        if v and r > tops[c]:
-            tops[c] = r
+    tops = column_tops(assign, rows, cols)  # a built layout has every requested cell on the board
+    assert tops is not None
     count = 0
     for r, c in board.chips():
         if (r, c) in assign or r < tops[c]:
@@ -237,7 +272,7 @@ class Composer:
         this tells without placing a chip."""
         key = (assign_key, clear_key)
         if key not in self._frames:
-            self._frames[key] = self._frame(assign, keep_clear)
+            self._frames[key] = request_frame(assign, keep_clear, self.rows, self.columns)
         frame = self._frames[key]
         if frame is None:
             return True
@@ -256,50 +291,13 @@ class Composer:
             yellow_fill += 1
         return yellow_fill + red_fill > frame.room
 
-    def _tops(self, assign: Assign) -> list[int] | None:
-        """Row of the highest chip asked for in each column (-1: none), or None when a
-        cell is off the board: what both the count check and the layout start from."""
-        rows, cols = self.rows, self.columns
-        if any(not (0 <= r < rows and 0 <= c < cols) for r, c in assign):
-            return None
-        tops = [-1] * cols
-        for (r, c), v in assign.items():
-            if v and r > tops[c]:
-                tops[c] = r
-        return tops
-
-    def _frame(self, assign: Assign, keep_clear: list[Cell]) -> Frame | None:
-        """The request's ``Frame``, or None when no layout can hold it."""
-        rows, cols = self.rows, self.columns
-        tops = self._tops(assign)
-        if tops is None:
-            return None
-        supports = 0
-        for c in range(cols):
-            for r in range(tops[c]):
-                v = assign.get((r, c))
-                if v is None:
-                    supports += 1
-                elif v == EMPTY:
-                    return None
-        clear = set(keep_clear) | {p for p, v in assign.items() if v == EMPTY}
-        room = 0
-        for c in range(cols):
-            r = tops[c] + 1
-            while r < rows and (r, c) not in clear:
-                r += 1
-            room += r - tops[c] - 1
-        ny = sum(1 for v in assign.values() if v == YELLOW)
-        nr = sum(1 for v in assign.values() if v == RED)
-        return Frame(ny, nr, supports, room)
-
     def _layout(self, assign: Assign, keep_clear: Iterable[Cell], variant: int,
                 support: int, pairs: int, rng: random.Random | None, lead: bool) -> Board | None:
         """Supports under the chips, then fillers one by one where they form the fewest
         blocks and lines of their colour; None when no legal position comes out.
         Plain lists, not numpy: these boards are tiny and there are thousands of them."""
         rows, cols = self.rows, self.columns
-        tops = self._tops(assign)
+        tops = column_tops(assign, rows, cols)
         if tops is None:
             return None
         k = 0

@@ -12,7 +12,7 @@ that it can be kept exactly and evaluated fast:
   many answers each contradicts), so a noisy answer can be outvoted later.
 * **E** (group testing): which empty cells near the demonstrated chips must
   stay empty. Only questions whose answer is a clean group test for every
-  remaining H1 hypothesis touch this factor (see ``ConditionLearner``).
+  remaining H1 hypothesis touch this factor (see :mod:`~c4drake.learn.empties`).
 
 A board is evaluated under every H1 hypothesis at once: for every offset
 ``t`` the set ``M_t`` of demonstrated cells whose shifted cell holds what they

@@ -15,7 +15,8 @@ from c4drake.game.board import Board
 from c4drake.game.gametree import GameTree
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.game.words import unique_name
-from c4drake.learn.learner import ALL, ConditionLearner, Question
+from c4drake.learn.learner import ConditionLearner
+from c4drake.learn.questions import ALL, Question
 
 Oracle = Callable[[Board, int], bool]
 

@@ -19,7 +19,9 @@ from c4drake.game.board import RED, YELLOW, Board
 from c4drake.game.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position
 from c4drake.game.rules import Condition, RuleSet, standard
 from c4drake.learn.composer import Composer
-from c4drake.learn.learner import ALL, ConditionLearner, Question
+from c4drake.learn.empties import EmptyCells
+from c4drake.learn.learner import ConditionLearner
+from c4drake.learn.questions import ALL, Question
 from c4drake.learn.session import learn_condition, teach
 from c4drake.learn.teacher import SimulatedTeacher, same_meaning
 
@@ -255,13 +257,32 @@ def test_teach_command_writes_rules_and_report(tmp_path) -> None:
     assert bad.returncode == 2 and "noise must be in" in bad.stderr
 
 
+def test_empty_cell_group_tests_halve_a_pool_and_recheck_a_contradiction() -> None:
+    """A "no" leaves a pool of cells one of which must stay empty; halving it settles the
+    cell, and a "yes" that empties a pool is counted and the pool is asked again."""
+    demo = Board.from_text(["......."] * 5 + ["YYY...."])
+    empties = EmptyCells(demo)
+    assert empties.open == {(0, 3), (1, 0), (1, 1), (1, 2), (1, 3)}
+    assert empties.tests()[0] == frozenset(empties.open)
+    empties.answer(frozenset({(0, 3), (1, 3)}), False)
+    assert empties.tests() == [frozenset({(0, 3)}), frozenset({(1, 3)})]
+    empties.answer(frozenset({(1, 3)}), True)
+    assert empties.required == {(0, 3)} and (1, 3) in empties.out and not empties.pools
+    pool = frozenset({(1, 0), (1, 1)})
+    empties.answer(pool, False)
+    empties.answer(pool, True)
+    assert empties.contradictions == 1 and empties.tests() == [pool]
+    empties.answer(pool, False)
+    assert empties.recheck is None and empties.pools == [set(pool)] and pool <= empties.open
+
+
 # -- what keeps the learner fast must not change what it asks ----------------------------
 
 def _forget(learner: ConditionLearner) -> None:
     """Drop everything the learner remembers between questions (layouts, answers, legality)."""
     learner.composer.forget()
-    for memo in (learner._other_matches, learner.vs._answers):
-        memo.clear()
+    learner.clean.forget()
+    learner.vs._answers.clear()
     learner.vs._alive_key = None
 
 
