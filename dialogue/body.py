@@ -15,7 +15,7 @@ from c4drake.game.board import Board
 
 
 class Sight(Protocol):
-    """What the camera read (`c4drake.vision.VisionResult`)."""
+    """What the camera read (`c4drake.perceive.vision.VisionResult`)."""
 
     board: Board | None
     confident: bool

@@ -2,18 +2,22 @@
 
 `c4drake demo` uses it to run a whole session with nobody at the terminal:
 the same `Dialogue`, the same robot, only the lines come from here. The
-teacher (`c4drake.teacher.SimulatedTeacher`) holds the truth rules, so every
+teacher (`c4drake.learn.teacher.SimulatedTeacher`) holds the truth rules, so every
 answer is what an honest person holding those rules would give.
 """
 from __future__ import annotations
 
 import random
-from typing import Any, Callable
+from typing import Callable
 
 from c4drake.game.board import RED, Board
 from c4drake.game.rules import RuleSet
+from c4drake.learn.teacher import SimulatedTeacher
+from c4drake.search.engine import Engine
+from c4drake.search.levels import Level
 
-from .core import Dialogue, Phase
+from .conversation import Phase
+from .core import Dialogue
 
 
 def drop_lines(board: Board) -> list[str]:
@@ -24,8 +28,8 @@ def drop_lines(board: Board) -> list[str]:
 class SimulatedPerson:
     """Answers every robot question from a `SimulatedTeacher` and plays with a search of the truth."""
 
-    def __init__(self, teacher: Any, truth: RuleSet, games: int = 1, level: str = "3",
-                 person_level: str | int = 1, seed: int = 0) -> None:
+    def __init__(self, teacher: SimulatedTeacher, truth: RuleSet, games: int = 1, level: str = "3",
+                 person_level: Level = 1, seed: int = 0) -> None:
         self.teacher = teacher
         self.truth = truth
         self.games = games
@@ -35,7 +39,7 @@ class SimulatedPerson:
         self.queue: list[str] = []
         self.demo: Board | None = None
         self.starts = 0
-        self._engine: Any = None
+        self._engine: Engine | None = None
 
     def _demonstrate(self, learned: RuleSet | None) -> Board | None:
         return self.teacher.demonstrate(learned)
@@ -61,8 +65,10 @@ class SimulatedPerson:
             return "y" if d.seen == self.demo else "n"
         if p is Phase.QUESTION:
             q = d.question
+            assert q is not None
             return "y" if self.teacher.is_win(q.board, q.player) else "n"
         if p is Phase.STATE_BACK:
+            assert d.condition is not None and d.example is not None
             ok = self.teacher.confirm(d.condition, d.example)
             self.demo = None
             return "y" if ok else "n"
@@ -87,8 +93,6 @@ class SimulatedPerson:
         return "quit"
 
     def _move(self, d: Dialogue) -> int:
-        from c4drake.search.engine import Engine
-
         g = d.game
         assert g is not None
         if self._engine is None:

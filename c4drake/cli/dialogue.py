@@ -70,7 +70,7 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def _settings(args: argparse.Namespace, rules_path: Path, pictures: bool) -> Any:
-    from dialogue.core import Settings
+    from dialogue.conversation import Settings
     from dialogue.paths import pictures_dir
 
     if args.budget < 1:

@@ -22,7 +22,8 @@ from support import random_board
 from c4drake.game.board import Board
 from c4drake.game.rules import RuleSet, standard
 from c4drake.learn.teacher import same_meaning
-from dialogue.core import Dialogue, Phase, Settings
+from dialogue.conversation import Phase, Settings
+from dialogue.core import Dialogue
 from dialogue.progress import progress_path
 from dialogue.shell import Shell
 

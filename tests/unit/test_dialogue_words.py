@@ -5,8 +5,9 @@ from c4drake.cli.dialogue import dialogue_argv
 from c4drake.game.board import RED, YELLOW, Board
 from c4drake.game.rules import Condition, standard
 from c4drake.search.levels import read_level as parse_level
-from dialogue.core import board_text, parse_drop, side_by_side, win_words, yes_no
 from dialogue.person import drop_lines
+from dialogue.text import board_text, side_by_side
+from dialogue.words import parse_drop, win_words, yes_no
 
 
 def test_drops_parse_colour_and_column() -> None:

@@ -1,0 +1,162 @@
+"""The phase table: for each phase of the conversation, what the robot asks and what each answer does.
+
+A phase is one entry: how the robot asks for its answer (said on entering
+the phase and again after a pause: 'no, let's go on', a failure), the prompt
+before the cursor, its help, and what the person's line does. A yes/no phase
+names what a yes does, what a no does and what to say to anything else; any
+other phase names the handler that reads the line. Adding a phase is one
+entry here plus its handler (in `dialogue.teaching` or `dialogue.playing`).
+'quit' and 'help' are read before any phase sees the line
+(`dialogue.core.Dialogue.handle`).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import partial
+from typing import Callable
+
+from . import playing, teaching
+from .conversation import Conversation, Phase
+from .words import yes_no
+
+Action = Callable[[Conversation], None]
+Handler = Callable[[Conversation, str], None]
+Words = str | Callable[[Conversation], str]
+
+
+def words_for(d: Conversation, words: Words) -> str:
+    return words if isinstance(words, str) else words(d)
+
+
+@dataclass(frozen=True)
+class YesNo:
+    """The answers of a yes/no phase: what a yes does, what a no does, what to say to anything else."""
+
+    yes: Action
+    no: Action
+    junk: Words
+
+
+@dataclass(frozen=True)
+class Step:
+    """One phase: how the robot asks for its answer, and what the answer does."""
+
+    ask: str | Action  # a sentence the robot says, or an action that asks (shows boards, pictures...)
+    answer: YesNo | Handler
+    prompt: Words = "you> "
+    help: Words | None = None
+    commands: bool = True  # False: only y or n is read here ('quit' and 'help' are answers like any other)
+
+    @property
+    def yes_no(self) -> bool:
+        return isinstance(self.answer, YesNo)
+
+    def pose(self, d: Conversation) -> None:
+        """Ask for this phase's answer (on entering the phase, and again after a pause)."""
+        if isinstance(self.ask, str):
+            d.robot(self.ask)
+        else:
+            self.ask(d)
+
+    def take(self, d: Conversation, text: str) -> None:
+        """What the person's line (stripped) does in this phase."""
+        if not isinstance(self.answer, YesNo):
+            self.answer(d, text)
+            return
+        answer = yes_no(text)
+        if answer is None:
+            d.robot(words_for(d, self.answer.junk))
+        elif answer:
+            self.answer.yes(d)
+        else:
+            self.answer.no(d)
+
+
+def says(words: str) -> Action:
+    return lambda d: d.robot(words)
+
+
+def begins(phase: Phase) -> Action:
+    return lambda d: d.begin(phase)
+
+
+def finishes(words: str) -> Action:
+    return lambda d: d.finish(words)
+
+
+def please(question: str) -> str:
+    """What the robot says to a line that is neither yes nor no."""
+    return f"Please answer y or n: {question}"
+
+
+def ask_again(d: Conversation) -> None:
+    """Say again what the current phase waits for (after 'no, go on' or a failure)."""
+    step = PHASES.get(d.phase)
+    if step is not None:
+        step.pose(d)
+
+
+def go_on(d: Conversation) -> None:
+    """The person does not want to stop: back to the phase the quit question interrupted."""
+    d.phase = d.paused or Phase.PLAYERS
+    d.robot("Let's go on.")
+    ask_again(d)
+
+
+PHASES: dict[Phase, Step] = {
+    # teaching
+    Phase.PLAYERS: Step(
+        ask=teaching.PLAYERS_QUESTION, answer=teaching.on_players,
+        help="Tell me how many people play this game, as a number (e.g. 2)."),
+    Phase.TURNS: Step(
+        ask=teaching.TURNS_QUESTION,
+        answer=YesNo(yes=teaching.turn_taking, no=says(f"{teaching.ONLY_TURN_TAKING} {teaching.TURNS_QUESTION}"),
+                     junk=please("do players take alternative turns?"))),
+    Phase.DEMONSTRATE: Step(
+        ask=teaching.ask_for_demonstration, answer=teaching.on_demonstrate,
+        prompt="you (column, r column, undo, done)> ", help=teaching.demonstration_help),
+    Phase.SEEN: Step(
+        ask=teaching.ask_seen,
+        answer=YesNo(yes=teaching.seen_right, no=teaching.seen_wrong, junk=please("is that what is on the board?"))),
+    Phase.QUESTION: Step(
+        ask=teaching.ask_question_again,
+        answer=YesNo(yes=partial(teaching.answer_question, yes=True), no=partial(teaching.answer_question, yes=False),
+                     junk=lambda d: please(teaching.question_text(d))),
+        help="Look at the picture and answer y if it is a win for that colour, n if not (one key is enough)."),
+    Phase.STATE_BACK: Step(
+        ask=teaching.state_back,
+        answer=YesNo(yes=teaching.keep_rule, no=teaching.try_again,
+                     junk=please("is that the way to win you showed me?"))),
+    Phase.ANOTHER: Step(
+        ask="Is there another way to win?",
+        answer=YesNo(yes=teaching.start_demonstration, no=begins(Phase.PLAY_OFFER),
+                     junk=please("is there another way to win?"))),
+    Phase.RESUME: Step(
+        ask=teaching.ask_resume,
+        answer=YesNo(yes=teaching.go_on_from_last_time, no=teaching.start_afresh,
+                     junk=please("shall we go on from where we stopped?"))),
+    # playing
+    Phase.PLAY_OFFER: Step(
+        ask="Shall we play?",
+        answer=YesNo(yes=begins(Phase.LEVEL), no=finishes("All right. Thank you for teaching me! Goodbye."),
+                     junk=please("shall we play?"))),
+    Phase.LEVEL: Step(
+        ask=playing.ask_level, answer=playing.on_level,
+        help="Levels: 1 (gentle) to 5 (strong), 'paper' (the paper's depth-2 search), "
+             "'perfect' (as strong as I can). Just Enter keeps the level shown."),
+    Phase.STARTER: Step(
+        ask="Who starts: you or me? Whoever starts plays yellow. (say 'me' or 'you')", answer=playing.on_starter,
+        help="Say 'me' if you want to start, 'you' if I should start. Whoever starts plays yellow."),
+    Phase.MOVE: Step(
+        ask=playing.ask_for_move, answer=playing.on_move, prompt=playing.move_prompt,
+        help="Type a column number to drop your chip there; 'show' shows the board; 'resign' gives up this game."),
+    Phase.AGAIN: Step(
+        ask="Again?",
+        answer=YesNo(yes=begins(Phase.LEVEL), no=finishes("Thank you for playing with me! Goodbye."),
+                     junk=please("shall we play again?"))),
+    # the quit question ('quit', Ctrl-C)
+    Phase.QUIT_ASK: Step(
+        ask="Do you want to stop now?",
+        answer=YesNo(yes=finishes("Goodbye."), no=go_on, junk="Please answer y (stop) or n (go on)."),
+        commands=False),
+}
