@@ -97,7 +97,7 @@ class SimulatedPerson:
         assert g is not None
         if self._engine is None:
             self._engine = Engine(self.truth)
-        choice = self._engine.choose(g.board, g.person, level=self.person_level, time_limit=0.5)
+        choice = self._engine.choose(g.board, g.person, level=self.person_level, time_limit=0.5, rng=self.rng)
         return int(choice.column)
 
 
