@@ -105,6 +105,8 @@ class Dialogue(Conversation):
 
     def interrupt(self) -> None:
         """Ctrl-C: save first, then ask whether to quit (a second Ctrl-C quits)."""
+        if self.finished:  # a Ctrl-C after goodbye: nothing to ask any more
+            return
         if self.phase is Phase.QUIT_ASK:
             self.finish("Goodbye.")
             return
@@ -112,6 +114,8 @@ class Dialogue(Conversation):
 
     def eof(self) -> None:
         """End of input (Ctrl-D or a closed pipe): save and say goodbye."""
+        if self.finished:
+            return
         self.save()
         self.finish("Goodbye.")
 
