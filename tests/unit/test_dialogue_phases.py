@@ -1,0 +1,397 @@
+"""The dialogue's phase machine: every phase, every kind of answer, with a body in pure Python.
+
+The learner and the engine are the real ones; only the body is fake (a board
+in memory that its camera reads back and its arm always reaches), so the
+whole conversation runs in the unit half, without Drake.
+"""
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from c4drake.game.board import RED, YELLOW, Board, BoardError
+from c4drake.game.rules import RuleSet, standard
+from c4drake.learn.teacher import SimulatedTeacher, same_meaning
+from dialogue.body import Body
+from dialogue.conversation import Phase, Settings
+from dialogue.core import Dialogue
+from dialogue.person import SimulatedPerson, run_scripted
+from dialogue.phases import PHASES
+from dialogue.progress import progress_path
+
+COLUMN_TRUTH = RuleSet([standard().conditions[1]])  # four in a column, both colours
+DEMO = Board.from_text(["......."] * 2 + ["...Y..."] * 4)
+CTRL_C, EOF = "<Ctrl-C>", "<EOF>"
+
+
+@dataclass
+class Sight:
+    board: Board | None
+    confident: bool = True
+    reason: str = ""
+
+
+@dataclass
+class MoveReport:
+    ok: bool
+    landed_column: int | None
+    seen_board: Board | None
+    message: str = ""
+
+
+class FakeBody:
+    """The robot's body on a board in memory; ``misread`` / ``arm_fails`` / ``bounce`` / ``miss``
+    count faults still to come (a wrong camera read, a failed arm move, a chip that bounces
+    one column right, a chip that misses the board)."""
+
+    meshcat_url: str | None = None
+
+    def __init__(self, misread: int = 0, arm_fails: int = 0, bounce: int = 0, miss: int = 0) -> None:
+        self.board = Board()
+        self.misread, self.arm_fails, self.bounce, self.miss = misread, arm_fails, bounce, miss
+        self.looks = 0
+
+    def person_drop(self, column: int, colour: int) -> tuple[int, int] | None:
+        if not self.board.can_drop(column):
+            raise BoardError(f"column {column} is full or not on the board")
+        if self.miss:
+            self.miss -= 1
+            return None
+        if self.bounce and self.board.can_drop(column + 1):
+            self.bounce -= 1
+            column += 1
+        return self.board.drop(column, colour), column
+
+    def robot_move(self, column: int, colour: int) -> MoveReport:
+        if self.arm_fails:
+            self.arm_fails -= 1
+            return MoveReport(False, None, None, "the chip slipped off the gripper")
+        self.board.drop(column, colour)
+        return MoveReport(True, column, self.board.copy())
+
+    def look(self) -> Sight:
+        self.looks += 1
+        if self.misread:
+            self.misread -= 1
+            wrong = self.board.copy()
+            wrong.drop(0, RED)
+            return Sight(wrong)
+        return Sight(self.board.copy())
+
+    def clear_board(self) -> None:
+        self.board = Board(self.board.rows, self.board.columns)
+
+    def person_picture(self, board: Board | None = None) -> np.ndarray:
+        shown = self.board if board is None else board
+        colours = {0: (20, 40, 160), YELLOW: (250, 220, 0), RED: (220, 20, 20)}
+        image = np.array([[colours[shown[r, c]] for c in range(shown.columns)] for r in reversed(range(shown.rows))],
+                         np.uint8)
+        return np.kron(image, np.ones((4, 4, 1), np.uint8))
+
+
+def settings_in(tmp_path: Path, pictures: bool = True, budget: int = 15) -> Settings:
+    return Settings(rules_path=tmp_path / "rules.json", budget=budget, pictures=pictures,
+                    pictures_dir=tmp_path / "pictures", picture_width=16, time_limit=0.05, seed=0)
+
+
+def truthful(d: Dialogue) -> str:
+    """A person holding the column rule: shows four yellow chips in column 3, answers truly, stacks column 0."""
+    p = d.phase
+    if p is Phase.DEMONSTRATE:
+        return "done" if d.demo_board == DEMO else "3"
+    if p is Phase.SEEN:
+        return "y" if d.seen == d.demo_board else "n"
+    if p is Phase.QUESTION:
+        assert d.question is not None
+        return "y" if COLUMN_TRUTH.is_win(d.question.board, d.question.player) else "n"
+    if p is Phase.STATE_BACK:
+        assert d.condition is not None
+        return "y" if same_meaning(d.condition, COLUMN_TRUTH.conditions[0], 6, 7) else "n"
+    if p is Phase.MOVE:
+        assert d.game is not None
+        return str(d.game.board.legal_moves()[0])
+    return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.ANOTHER: "n", Phase.PLAY_OFFER: "y", Phase.LEVEL: "1",
+            Phase.STARTER: "me", Phase.AGAIN: "n", Phase.QUIT_ASK: "n", Phase.RESUME: "y"}[p]
+
+
+def type_in(d: Dialogue, line: str) -> None:
+    if line == CTRL_C:
+        d.interrupt()
+    elif line == EOF:
+        d.eof()
+    else:
+        d.handle(line)
+
+
+def dialogue_at(phase: Phase, tmp_path: Path, body: Body | None = None, rules: RuleSet | None = None,
+                pictures: bool = True) -> Dialogue:
+    """A dialogue driven by ``truthful`` until it first reaches ``phase``."""
+    d = Dialogue(body or FakeBody(), settings_in(tmp_path, pictures), lambda _text: None, rules=rules)
+    d.start()
+    for _ in range(300):
+        if d.phase is phase:
+            return d
+        assert not d.finished, f"finished before reaching {phase}"
+        d.handle(truthful(d))
+    raise AssertionError(f"never reached {phase} (stuck in {d.phase})")
+
+
+def stopped_mid_questions(tmp_path: Path) -> None:
+    """A first session that ends (EOF) after two answers: it leaves notes and no rules."""
+    d = dialogue_at(Phase.QUESTION, tmp_path)
+    while d.asked <= 2:
+        d.handle(truthful(d))
+    d.eof()
+    assert progress_path(d.settings.rules_path).exists() and not d.settings.rules_path.exists()
+
+
+def at(phase: Phase, tmp_path: Path) -> Dialogue:
+    """``phase`` reached the way a person gets there; the quit question asked from 'another way?'."""
+    if phase is Phase.RESUME:
+        stopped_mid_questions(tmp_path)
+    if phase is Phase.QUIT_ASK:
+        d = dialogue_at(Phase.ANOTHER, tmp_path)
+        d.handle("quit")
+        return d
+    return dialogue_at(phase, tmp_path)
+
+
+# what y and n do in each phase (a free-text phase reads them as junk and stays)
+YES_NO = {
+    Phase.TURNS: (Phase.DEMONSTRATE, Phase.TURNS),
+    Phase.SEEN: (Phase.QUESTION, Phase.DEMONSTRATE),
+    Phase.QUESTION: (Phase.QUESTION, Phase.QUESTION),  # the next question (or the rule stated back)
+    Phase.STATE_BACK: (Phase.ANOTHER, Phase.DEMONSTRATE),
+    Phase.ANOTHER: (Phase.DEMONSTRATE, Phase.PLAY_OFFER),
+    Phase.PLAY_OFFER: (Phase.LEVEL, Phase.DONE),
+    Phase.AGAIN: (Phase.LEVEL, Phase.DONE),
+    Phase.RESUME: (Phase.QUESTION, Phase.PLAYERS),
+    Phase.QUIT_ASK: (Phase.DONE, Phase.ANOTHER),
+}
+TAUGHT = {Phase.ANOTHER, Phase.PLAY_OFFER, Phase.LEVEL, Phase.STARTER, Phase.MOVE, Phase.AGAIN, Phase.QUIT_ASK}
+MID_QUESTIONS = {Phase.QUESTION, Phase.STATE_BACK, Phase.RESUME}
+KINDS = {"yes": ["y"], "no": ["n"], "junk": ["blah"], "empty": [""], "help": ["help"],
+         "quit, stop": ["quit", "y"], "quit, go on": ["quit", "n"], "ctrl-c, go on": [CTRL_C, "n"],
+         "ctrl-c twice": [CTRL_C, CTRL_C], "eof": [EOF]}
+ASKING = [p for p in Phase if p is not Phase.DONE]
+
+
+def expected_after(phase: Phase, kind: str) -> Phase:
+    if phase is Phase.QUIT_ASK:  # only y or n is read here; a Ctrl-C or the end of input stops
+        return {"yes": Phase.DONE, "no": Phase.ANOTHER, "quit, stop": Phase.DONE, "quit, go on": Phase.ANOTHER,
+                "ctrl-c, go on": Phase.DONE, "ctrl-c twice": Phase.DONE, "eof": Phase.DONE}.get(kind, phase)
+    if kind in ("quit, stop", "ctrl-c twice", "eof"):
+        return Phase.DONE
+    if kind in ("yes", "no") and phase in YES_NO:
+        return YES_NO[phase][kind == "no"]
+    if kind == "empty" and phase is Phase.LEVEL:  # Enter keeps the level shown
+        return Phase.STARTER
+    return phase
+
+
+def test_every_phase_but_the_end_has_a_table_entry() -> None:
+    assert set(PHASES) == set(ASKING)
+    assert {p for p, step in PHASES.items() if step.yes_no} == set(YES_NO)
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("phase", ASKING, ids=lambda p: p.name)
+def test_every_kind_of_answer_in_every_phase(phase: Phase, kind: str, tmp_path: Path) -> None:
+    d = at(phase, tmp_path)
+    assert d.expects_yes_no() is (phase in YES_NO)
+    assert d.prompt() == "you (y/n)> " if phase in YES_NO else d.prompt().startswith("you")
+    assert f"phase: {phase.value}" in d.toolbar()
+    asked = d.asked
+    for line in KINDS[kind]:
+        said = len(d.transcript)
+        type_in(d, line)
+        assert d.finished or len(d.transcript) > said, f"no answer to {line!r}"
+    after = expected_after(phase, kind)
+    if phase is Phase.QUESTION and d.phase is Phase.STATE_BACK:
+        after = Phase.STATE_BACK  # that was the last question
+    assert d.phase is after
+    text = "\n".join(d.transcript)
+    if kind == "help":
+        assert "'help' shows this, 'quit' stops" in text or phase is Phase.QUIT_ASK
+    if kind == "junk" and phase in YES_NO:
+        assert d.transcript[-1].startswith("Baxter: Please answer y")
+    if kind in ("quit, go on", "ctrl-c, go on") and phase is not Phase.QUIT_ASK:
+        going_on = d.transcript.index("Baxter: Let's go on.")
+        assert len(d.transcript) > going_on + 1  # and the question again
+    if phase is Phase.QUESTION and kind in ("yes", "no"):
+        assert d.asked == asked + 1 or d.phase is Phase.STATE_BACK
+    if kind in ("quit, stop", "ctrl-c twice", "eof"):
+        check_kept(d, phase)
+
+
+def check_kept(d: Dialogue, phase: Phase) -> None:
+    """What a session that ends in ``phase`` leaves on disk: the confirmed rule, or the notes to go on from."""
+    rules_path = d.settings.rules_path
+    notes = progress_path(rules_path)
+    if phase in TAUGHT:
+        kept = RuleSet.load(rules_path)
+        assert len(kept.conditions) == 1 and same_meaning(kept.conditions[0], COLUMN_TRUTH.conditions[0], 6, 7)
+        assert not notes.exists()
+        assert f"Baxter: I saved 1 way to win in {rules_path}" in d.transcript
+    elif phase in MID_QUESTIONS:
+        assert notes.exists() and not rules_path.exists()
+        assert any(line.startswith("Baxter: My notes on the way to win") for line in d.transcript)
+    else:
+        assert not notes.exists() and not rules_path.exists()
+        assert "Baxter: I haven't learned a way to win yet, so there is nothing to save." in d.transcript
+
+
+def test_teaching_pictures_and_what_is_saved(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.ANOTHER, tmp_path)
+    asked = d.asked
+    pictures = sorted(p.name for p in (tmp_path / "pictures").glob("*.png"))
+    assert pictures == [f"{i:03d}-question-{i:02d}.png" for i in range(1, asked + 1)] + [f"{asked + 1:03d}-example.png"]
+    assert "▀" in "\n".join(d.transcript)  # each picture drawn as half-blocks
+    assert d.seen == DEMO and d.example is not None and COLUMN_TRUTH.is_win(d.example, YELLOW)
+    kept = RuleSet.load(tmp_path / "rules.json")
+    assert [c.extra["description"] for c in kept.conditions] == [d.rules.conditions[0].extra["description"]]
+    assert not progress_path(tmp_path / "rules.json").exists()
+
+
+def test_going_on_from_last_time_replays_the_answers(tmp_path: Path) -> None:
+    stopped_mid_questions(tmp_path)
+    d = dialogue_at(Phase.RESUME, tmp_path)
+    d.handle("yes")
+    said = "\n".join(d.transcript)
+    assert "I remember your 2 answer(s). Let's go on." in said and "Question 3:" in said
+    assert d.phase is Phase.QUESTION and d.asked == 3
+    while d.phase is not Phase.ANOTHER:
+        d.handle(truthful(d))
+    assert len(RuleSet.load(tmp_path / "rules.json").conditions) == 1
+
+
+def test_the_demonstration_board_refuses_what_cannot_be_dropped(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.DEMONSTRATE, tmp_path, pictures=False)
+    for line in ("done", "9", "r -1", "undo", "r 3", "undo", "show", "clear", *["0"] * 7, "clear", "y 2", "red 2",
+                 "undo", "what?"):
+        d.handle(line)
+        assert d.phase is Phase.DEMONSTRATE, line
+    said = "\n".join(re.sub(r"\x1b\[[0-9;]*m", "", line) for line in d.transcript)
+    for words in ("The board is empty: please drop some chips", "Column 9 is off the board",
+                  "Column -1 is off the board", "There is nothing to undo", "I took back the red chip in column 3",
+                  "I emptied the board.", "Column 0 is full; pick another one.", "I don't understand 'what?'"):
+        assert words in said, words
+    assert d.demo_board == Board.from_text(["......."] * 5 + ["..Y...."]) == d.body.board
+
+
+def test_a_camera_misread_is_corrected_by_the_typed_chips(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.SEEN, tmp_path, body=FakeBody(misread=1))
+    assert d.seen != d.demo_board and "That is not what I expected" in "\n".join(d.transcript)
+    d.handle("n")
+    assert d.phase is Phase.SEEN and d.seen == d.demo_board
+    d.handle("y")
+    assert d.phase is Phase.QUESTION
+
+
+def test_chips_that_bounce_or_miss_are_said(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.DEMONSTRATE, tmp_path, body=FakeBody(bounce=1, miss=1))
+    d.handle("3")
+    d.handle("3")
+    said = "\n".join(d.transcript)
+    assert "That chip did not land in the board (column 3)" in said
+    assert "The chip bounced into column 4 instead of 3." in said
+    assert [drop.column for drop in d.drops] == [4]
+
+
+def test_a_failed_arm_move_is_finished_by_the_person(tmp_path: Path) -> None:
+    body = FakeBody(arm_fails=1)
+    d = dialogue_at(Phase.STARTER, tmp_path, body=body)
+    d.handle("you")
+    said = "\n".join(d.transcript)
+    assert "Oops: the chip slipped off the gripper." in said and "(you drop my yellow chip into column" in said
+    assert d.phase is Phase.MOVE and d.game is not None and d.game.board == body.board
+    assert d.game.board.count(YELLOW) == 1
+
+
+def test_a_game_is_refereed_to_its_end_and_again(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.MOVE, tmp_path)
+    for line in ("show", "undo", "7", "r 2x"):
+        d.handle(line)
+        assert d.phase is Phase.MOVE
+    while d.phase is Phase.MOVE:
+        d.handle(truthful(d))
+    assert d.phase is Phase.AGAIN and d.games_played == 1
+    g = d.game
+    assert g is not None and g.board == d.body.board
+    outcome = COLUMN_TRUTH.outcome_after_move(g.board, incremental=False)
+    said = "\n".join(d.transcript)
+    assert {0: "it's a draw", g.person: "You win: four", g.robot: "I win: four"}[outcome] in said
+    d.handle("y")
+    d.handle("paper")
+    d.handle("you")  # the robot starts
+    assert d.phase is Phase.MOVE and d.game.level == "paper" and d.game.board.count(YELLOW) == 1
+    d.handle("resign")
+    assert d.phase is Phase.AGAIN and d.games_played == 2
+    d.handle("n")
+    assert d.finished and d.transcript[-1] == "Baxter: Thank you for playing with me! Goodbye."
+
+
+def test_playing_with_rules_learned_before(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.LEVEL, tmp_path, rules=COLUMN_TRUTH)
+    assert f"Baxter: I know 1 way to win from {tmp_path / 'rules.json'}:" in d.transcript
+    assert "  - the 'column' pattern" in d.transcript
+    d.handle("9")
+    assert d.phase is Phase.LEVEL
+    d.handle("")
+    assert d.phase is Phase.STARTER and d.level == 3
+    d.eof()
+    assert RuleSet.load(tmp_path / "rules.json").to_dict() == COLUMN_TRUTH.to_dict()  # kept as they were
+    assert not (tmp_path / "rules.json.bak").exists()
+
+
+def test_no_rules_no_game(tmp_path: Path) -> None:
+    d = Dialogue(FakeBody(), settings_in(tmp_path), lambda _text: None, rules=RuleSet([]))
+    d.start()
+    assert "Baxter: I don't know any way to win yet, so we can't play." in d.transcript
+    assert d.phase is Phase.DEMONSTRATE
+
+
+def test_a_fault_is_said_and_the_question_asked_again(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.MOVE, tmp_path)
+    d.failure(RuntimeError("the simulator stalled"))
+    assert "Baxter: Something went wrong inside me (RuntimeError: the simulator stalled)." in d.transcript
+    assert d.phase is Phase.MOVE and len(RuleSet.load(tmp_path / "rules.json").conditions) == 1
+
+    class BrokenArm(FakeBody):
+        def robot_move(self, column: int, colour: int) -> MoveReport:
+            raise RuntimeError("the arm is stuck")
+
+    d = dialogue_at(Phase.STARTER, tmp_path / "again", body=BrokenArm())
+    with pytest.raises(RuntimeError):
+        d.handle("you")
+    d.failure(RuntimeError("the arm is stuck"))
+    assert d.finished and d.exit_code == 1 and "so I have to stop" in d.transcript[-1]
+
+
+def test_the_simulated_person_teaches_the_whole_game_then_plays(tmp_path: Path) -> None:
+    truth = standard()
+    d = Dialogue(FakeBody(), settings_in(tmp_path), lambda _text: None)
+    person = SimulatedPerson(SimulatedTeacher(truth, seed=0), truth, games=2, level="1", seed=0)
+    typed: list[str] = []
+    assert run_scripted(d, person, echo=typed.append) == 0
+    learned = RuleSet.load(tmp_path / "rules.json")
+    assert len(learned.conditions) == 4 and d.games_played == 2
+    assert all(any(same_meaning(c, t, 6, 7) for t in truth.conditions) for c in learned.conditions)
+    assert typed[0] == "you> 2" and typed[-1] == "you (y/n)> n"
+
+
+def test_the_dialogue_needs_no_drake(tmp_path: Path) -> None:
+    """A whole teach-and-play dialogue on this fake body loads no Drake (in a fresh process: the
+    Drake half of the suite, when it runs alongside, has loaded it into this one)."""
+    here = Path(__file__).resolve().parent
+    code = (f"import sys; sys.path.insert(1, {str(here)!r})\n"
+            "from pathlib import Path; import test_dialogue_phases as t\n"
+            f"t.dialogue_at(t.Phase.AGAIN, Path({str(tmp_path)!r}))\n"
+            "assert 'pydrake' not in sys.modules, 'the dialogue imported pydrake'")
+    subprocess.run([sys.executable, "-c", code], cwd=here.parents[1], check=True)
