@@ -121,16 +121,16 @@ def bench_sim(with_robot: bool) -> None:
             c = rng.choice(expected.legal_moves())
             row = expected.drop(c, player)
             t0, s0 = time.perf_counter(), ctx.get_time()
-            cell = st.drop_chip(sim, c, player)
+            cell = st.chips.drop(sim, c, player)
             drops_wall.append(time.perf_counter() - t0)
             drops_sim.append(ctx.get_time() - s0)
             assert cell == (row, c), f"chip landed in {cell}, expected {(row, c)}"
             player = RED if player == YELLOW else YELLOW
         locked = sim_rate(st, sim)
-        st.unlock_chips(ctx, [chip.index for chip in st.chips if not st.is_parked(ctx, chip.index)])
+        st.chips.unlock(ctx, [chip.index for chip in st.chips if not st.chips.is_parked(ctx, chip.index)])
         free = sim_rate(st, sim)
-        st.lock_settled(ctx)
-        right = np.array_equal(st.read_board(ctx).grid, expected.grid)
+        st.chips.lock_settled(ctx)
+        right = np.array_equal(st.chips.read_board(ctx).grid, expected.grid)
         print(f"sim ({label}), {target} chips in play: {free:.2f} wall s per simulated s free, "
               f"{locked:.2f} locked; board still exact: {right}")
     print(f"chip drop to settle ({label}, {len(drops_wall)} drops): wall {ms(drops_wall)}, "

@@ -16,14 +16,14 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.geometry import Meshcat
 from pydrake.math import RigidTransform
-from pydrake.multibody.parsing import LoadModelDirectives
 
 from c4drake.game.board import NAME, Board
 from c4drake.game.rules import RuleSet
 from c4drake.perceive.localise import BoardFix, locate
 from c4drake.perceive.render import board_picture, render_state
 from c4drake.perceive.vision import VisionResult, read_board
-from c4drake.sim.station import ColumnFullError, StationError, build_station, models_dir
+from c4drake.sim.errors import ColumnFullError
+from c4drake.sim.station import build_station
 from planning.execute import ArmDriver, Execution, without_rendering
 from planning.ik import IkError
 from planning.planner import ColumnPlanner, PlanningError
@@ -47,14 +47,6 @@ class MoveReport:
     wall_s: float
     attempts: int = 1
     executions: list[Execution] = field(default_factory=list)
-
-
-def nominal_board_pose() -> RigidTransform:
-    """Where the scene model puts the board (what the robot believes before looking)."""
-    for d in LoadModelDirectives(str(models_dir() / "scene.dmd.yaml")).directives:
-        if d.add_weld and d.add_weld.child == "board::board_base":
-            return d.add_weld.X_PC.GetDeterministicValue()
-    raise StationError("models/scene.dmd.yaml has no weld for board::board_base")
 
 
 class Robot:
@@ -97,7 +89,7 @@ class Robot:
         The prior is the scene model's nominal pose (height, tilt); plans depend on
         the measured pose only (the plant's pose merely carries the board's
         collision shapes over to it)."""
-        self.fix = locate(self.station, self._posed_eyes(), nominal_board_pose())
+        self.fix = locate(self.station, self._posed_eyes(), self.station.scenario.nominal_board_pose())
         self.planner = ColumnPlanner(self._frames.with_board_pose(self.fix.X_WB, self._X_WB_plant))
         self.driver = ArmDriver(self.station, self.simulator, self.planner.model)
         self.driver.place(self.planner.home)
@@ -118,7 +110,7 @@ class Robot:
         """The person drops a chip: it falls through slot `column` and settles (simulated)."""
         if not self.board.can_drop(column):
             raise ColumnFullError(f"column {column} is full or not on the board")
-        cell = self.station.drop_chip(self.simulator, column, colour)
+        cell = self.station.chips.drop(self.simulator, column, colour)
         if cell is not None:
             self.board.drop(cell[1], colour)
         return cell
@@ -143,7 +135,7 @@ class Robot:
         expected.drop(column, colour)
         executions: list[Execution] = []
         for attempt in range(1, RETRIES + 2):
-            chip = self.station.present_chip(self.context, colour)
+            chip = self.station.chips.present(self.context, colour)
             executions.append(self.driver.run(plan, chip, lambda p: self.planner.slot_line_distance(column, p)))
             seen = self.look()
             if seen.board is not None and seen.board == expected:
@@ -166,7 +158,7 @@ class Robot:
                                   f"after my move to column {column} the board is not what I expected:\n"
                                   + "\n".join(seen.board.to_text()), time.perf_counter() - t0, attempt, executions)
             # The chip is not on the board at all: tidy it away (the person's help) and retry.
-            self.station.park(self.context, chip)
+            self.station.chips.park(self.context, chip)
         return MoveReport(False, None, self.board.copy(),
                           f"my {NAME[colour]} chip missed column {column} {RETRIES + 1} times; please drop it for me",
                           time.perf_counter() - t0, RETRIES + 1, executions)
@@ -183,10 +175,10 @@ class Robot:
 
     def clear_board(self) -> None:
         """Every chip back to storage, suction off; the logical board empties."""
-        self.station.release(self.context)
+        self.station.hand.release(self.context)
         for chip in self.station.chips:
-            if not self.station.is_parked(self.context, chip.index):
-                self.station.park(self.context, chip.index)
+            if not self.station.chips.is_parked(self.context, chip.index):
+                self.station.chips.park(self.context, chip.index)
         self.board = Board(self.board.rows, self.board.columns)
 
     def person_picture(self, board: Board | None = None) -> np.ndarray:

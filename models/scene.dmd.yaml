@@ -1,7 +1,8 @@
-# The c4drake scene (world z up, floor z = 0). Contract: docs/scene.md.
-# Robot at the origin facing +x; board slot mid-plane at x = 0.72; the person
-# stands at x > 1.2 looking toward -x. station.py may drop the `baxter`
-# directives (with_robot=False) and moves the board for `board_pose`.
+# The c4drake scene (world z up, floor z = 0), named by models/scenario.yaml.
+# Contract: docs/scene.md. Robot at the origin facing +x; board slot mid-plane
+# at x = 0.72; the person stands at x > 1.2 looking toward -x. The station may
+# drop the `baxter` directives (with_robot=False) and move the board for
+# `board_pose` (c4drake/sim/scenario.py, add_scene_models).
 directives:
 - add_model:
     name: baxter

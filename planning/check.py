@@ -94,7 +94,7 @@ def _check_column(station, planner: ColumnPlanner, column: int, X_W_true_slot: R
     simulator = station.make_simulator(context)
     driver = ArmDriver(station, simulator, planner.model)
     driver.place(planner.home)
-    chip = station.present_chip(context, 1 + column % 2)
+    chip = station.chips.present(context, 1 + column % 2)
     ex = driver.run(plan, chip, lambda p: slot_line_distance(X_W_true_slot, p))
     return ColumnCheck(column, True, limits_ok, r["limit_margin_rad"], r["peak_speed_ratio"],
                        r["min_clearance_m"], ex.release_error_m, ex.landed_column, time.perf_counter() - t0)

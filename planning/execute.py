@@ -28,11 +28,10 @@ def without_rendering(station, root_context) -> None:
     every plant step (measured: 1.45-2.0 instead of 0.9-1.15 CPU seconds per
     simulated second of an arm move). A context that only simulates never needs
     it; pictures come from a second context (see `c4drake.robot.Robot`)."""
-    from c4drake.sim.station import RENDERER
-
     sg_context = station.scene_graph.GetMyMutableContextFromRoot(root_context)
-    if station.scene_graph.HasRenderer(sg_context, RENDERER):
-        station.scene_graph.RemoveRenderer(sg_context, RENDERER)
+    for name in station.scenario.renderer_names():
+        if station.scene_graph.HasRenderer(sg_context, name):
+            station.scene_graph.RemoveRenderer(sg_context, name)
 
 
 @dataclass(frozen=True)
@@ -113,20 +112,20 @@ class ArmDriver:
             self._command(q, v, self.model.inverse_dynamics(q, v, a))
             t_now = k * CONTROL_DT
             if not grasped and t_now >= plan.grasp_time:
-                self.station.grasp(self.root, chip)
+                self.station.hand.grasp(self.root, chip)
                 grasped = True
             if not released and t_now >= plan.release_time:
-                release_error = float(slot_line(self.station.chip_pose(self.root, chip).translation()))
-                self.station.release(self.root)
+                release_error = float(slot_line(self.station.chips.pose(self.root, chip).translation()))
+                self.station.hand.release(self.root)
                 released = True
             self.simulator.AdvanceTo(t0 + (k + 1) * CONTROL_DT)
             worst = max(worst, float(np.max(np.abs(self.right_positions() - traj.value(min(
                 (k + 1) * CONTROL_DT, plan.duration)).ravel()))))
         self._command(traj.value(plan.duration).ravel(), np.zeros(7), np.zeros(7))
         if not self._at_rest(chip):   # it fell while the arm went home; usually settled by now
-            self.station.settle(self.simulator, [chip], max_time=SETTLE_MAX_S)
+            self.station.chips.settle(self.simulator, [chip], max_time=SETTLE_MAX_S)
         body_joint = self.station.chips[chip].joint
         if not body_joint.is_locked(self.plant_context):
             body_joint.Lock(self.plant_context)
-        return Execution(plan.column, chip, release_error, self.station.cell_of(self.root, chip), worst,
+        return Execution(plan.column, chip, release_error, self.station.chips.cell_of(self.root, chip), worst,
                          self.root.get_time() - t0, time.perf_counter() - wall0)

@@ -10,19 +10,16 @@ board or table dimension is written twice; the board can be placed at a
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 from pydrake.geometry import Cylinder, ProximityProperties, Shape
 from pydrake.math import RigidTransform
-from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import ModelInstanceIndex, MultibodyForces, SpatialInertia
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 
-MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
-BAXTER_URL = "package://c4drake/baxter/baxter.urdf"
-TIP_FRAME = "right_suction_tip"
+from c4drake.sim.hand import TIP_FRAME, held_chip_offset
+from c4drake.sim.scenario import ROBOT, STATIC_MODELS, load_scenario, scene_parser
 
 RIGHT_ARM = tuple(f"right_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2"))
 LEFT_ARM = tuple(f"left_{j}" for j in ("s0", "s1", "e0", "e1", "w0", "w1", "w2"))
@@ -41,7 +38,7 @@ HEAD_PAN = np.array([0.0])
 class Obstacle:
     """One static collision shape of the scene, posed in the world."""
     name: str
-    kind: str  # "board", "table" or "feeder"
+    kind: str  # one of STATIC_MODELS: "board", "table" or "feeder"
     shape: Shape
     X_WG: RigidTransform
 
@@ -66,7 +63,7 @@ class SceneFrames:
 
     def held_chip_offset(self) -> float:
         """Distance from the cup tip to a held chip's centre along the tip z (the contract)."""
-        return self.chip_thickness / 2 + 0.0005
+        return held_chip_offset(self.chip_thickness)
 
     def with_board_pose(self, X_W_board_measured: RigidTransform, X_W_board_model: RigidTransform) -> "SceneFrames":
         """The same scene with the board (its slots and obstacle shapes) moved from
@@ -79,10 +76,8 @@ class SceneFrames:
 
 
 def add_baxter(plant: MultibodyPlant, X_W_base: RigidTransform) -> ModelInstanceIndex:
-    """Parses our Baxter URDF into `plant` and welds its base at `X_W_base`."""
-    parser = Parser(plant)
-    parser.package_map().AddPackageXml(str(MODELS_DIR / "package.xml"))
-    (baxter,) = parser.AddModelsFromUrl(BAXTER_URL)
+    """Parses the scenario's Baxter model into `plant` and welds its base at `X_W_base`."""
+    (baxter,) = scene_parser(plant).AddModelsFromUrl(load_scenario().model_url(ROBOT))
     plant.WeldFrames(plant.world_frame(), plant.GetFrameByName("base", baxter), X_W_base)
     return baxter
 
@@ -105,7 +100,7 @@ class PlanningModel:
         # better); feedforward torques from this plant must match that.
         plant.set_gravity_enabled(self.baxter, False)
         self.tip = plant.GetFrameByName(TIP_FRAME, self.baxter)
-        self.obstacle_ids: dict[str, list] = {"board": [], "table": [], "feeder": []}
+        self.obstacle_ids: dict[str, list] = {kind: [] for kind in STATIC_MODELS}
         obstacles = plant.AddModelInstance("obstacles")
         body = plant.AddRigidBody("static_obstacles", obstacles, SpatialInertia.Zero())
         plant.WeldFrames(plant.world_frame(), body.body_frame(), RigidTransform())
@@ -164,7 +159,7 @@ class PlanningModel:
         obstacle kind, and to itself ("self"), capped at `max_distance`."""
         self.set_right(q_right)
         query = self.scene_graph.get_query_output_port().Eval(self.sg_context)
-        out = {"board": max_distance, "table": max_distance, "feeder": max_distance, "self": max_distance}
+        out = dict.fromkeys((*STATIC_MODELS, "self"), max_distance)
         kind_of = {g: k for k, ids in self.obstacle_ids.items() for g in ids}
         for pair in query.ComputeSignedDistancePairwiseClosestPoints(max_distance):
             kinds = {kind_of.get(pair.id_A), kind_of.get(pair.id_B)}

@@ -2,38 +2,27 @@
 from a plant that holds the scene's models, so planning never repeats a
 board, table or feeder number.
 
-Works on the station's plant (C's `build_station`) or on any plant loaded from
-`models/scene.dmd.yaml`; model instances and frames are looked up by the names
+Works on the station's plant (`c4drake.sim.station.build_station`) or on any plant
+loaded from the scenario's directives; model instances and frames are looked up by the names
 of the scene contract (docs/scene.md).
 """
 from __future__ import annotations
 
-from pydrake.geometry import Cylinder, SceneGraph
+from pydrake.geometry import SceneGraph
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import MultibodyPlant
 from pydrake.systems.framework import Context
 
+from c4drake.sim.chips import chip_shape
+from c4drake.sim.scenario import ROBOT, STATIC_MODELS
 from planning.model import Obstacle, SceneFrames
-
-OBSTACLE_MODELS = ("board", "table", "feeder")
-
-
-def chip_size(plant: MultibodyPlant, scene_graph: SceneGraph) -> tuple[float, float]:
-    """(radius, thickness) of the cylinder on body `chip_y_00`."""
-    body = plant.GetBodyByName("chip_y_00")
-    inspector = scene_graph.model_inspector()
-    for gid in plant.GetCollisionGeometriesForBody(body):
-        shape = inspector.GetShape(gid)
-        if isinstance(shape, Cylinder):
-            return shape.radius(), shape.length()
-    raise ValueError("chip_y_00 has no cylinder collision geometry")
 
 
 def obstacles_from_plant(plant: MultibodyPlant, scene_graph: SceneGraph, context: Context) -> tuple[Obstacle, ...]:
-    """Every proximity shape on the bodies of the board, table and feeder, posed in the world."""
+    """Every proximity shape on the bodies of the static models (board, table, feeder), posed in the world."""
     inspector = scene_graph.model_inspector()
     out = []
-    for kind in OBSTACLE_MODELS:
+    for kind in STATIC_MODELS:
         instance = plant.GetModelInstanceByName(kind)
         for index in plant.GetBodyIndices(instance):
             body = plant.get_body(index)
@@ -56,18 +45,18 @@ def frames_from_plant(plant: MultibodyPlant, scene_graph: SceneGraph, context: C
     """The arm's view of the scene as modelled (board at its model pose)."""
     board = plant.GetModelInstanceByName("board")
     feeder = plant.GetModelInstanceByName("feeder")
-    baxter = plant.GetModelInstanceByName("baxter")
+    baxter = plant.GetModelInstanceByName(ROBOT)
     slots = []
     while plant.HasFrameNamed(f"slot_{len(slots)}", board):
         slots.append(plant.GetFrameByName(f"slot_{len(slots)}", board).CalcPoseInWorld(context))
     if not slots:
         raise ValueError("the board model has no slot_0 frame")
-    radius, thickness = chip_size(plant, scene_graph)
+    chip = chip_shape(plant, scene_graph)
     return SceneFrames(
         X_W_base=plant.GetFrameByName("base", baxter).CalcPoseInWorld(context),
         slot_poses=tuple(slots),
         pick=plant.GetFrameByName("pick", feeder).CalcPoseInWorld(context),
-        chip_radius=radius,
-        chip_thickness=thickness,
+        chip_radius=chip.radius(),
+        chip_thickness=chip.length(),
         obstacles=obstacles_from_plant(plant, scene_graph, context),
     )

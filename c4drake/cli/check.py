@@ -35,17 +35,18 @@ def _columns(text: str | None) -> list[int] | None:
 def _trajectories(args: argparse.Namespace) -> int:
     from pydrake.math import RigidTransform, RollPitchYaw
 
-    from c4drake.robot import nominal_board_pose
+    from c4drake.sim.scenario import load_scenario
     from planning.check import check_trajectories
 
     columns = _columns(args.columns)
     moved = bool(args.board_shift or args.board_turn)
+    X_nominal = load_scenario().nominal_board_pose()
     board_pose = None
     if moved:
-        X = nominal_board_pose()
-        board_pose = RigidTransform(RollPitchYaw(0, 0, math.radians(args.board_turn)),
-                                    X.translation() + [0, args.board_shift, 0]) @ RigidTransform(X.rotation())
-    rows = check_trajectories(columns, board_pose=board_pose, locate_board=moved, X_WB_prior=nominal_board_pose())
+        turn = RollPitchYaw(0, 0, math.radians(args.board_turn))
+        board_pose = RigidTransform(turn, X_nominal.translation() + [0, args.board_shift, 0]) \
+            @ RigidTransform(X_nominal.rotation())
+    rows = check_trajectories(columns, board_pose=board_pose, locate_board=moved, X_WB_prior=X_nominal)
     if args.json:
         print(json.dumps({"columns": [r.to_json() for r in rows]}, indent=1))
     else:

@@ -7,7 +7,7 @@ base, which biases them by ~15 px. What is robust here:
 - the board's blue back face is a plane; the depth image gives its points, so
   a least-squares vertical plane through them fixes the board's distance and
   its turn (yaw) to a fraction of a millimetre and a degree;
-- the two top corners of the face (`c4drake.vision.detect_board_corners`),
+- the two top corners of the face (`c4drake.perceive.vision.detect_board_corners`),
   cast as camera rays onto that plane, fix where the board is sideways.
 The board stands upright on the table, so height, roll and pitch come from the
 model. The arm then plans to the slots of the measured pose.
@@ -22,10 +22,9 @@ import numpy as np
 from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from c4drake.perceive.render import render_state
-from c4drake.perceive.vision import BLUE_H, detect_board_corners
-from c4drake.sim.station import ROBOT_CAMERA
+from c4drake.perceive.vision import BLUE_H, FACE_SATURATION, detect_board_corners
+from c4drake.sim.scenario import ROBOT_CAMERA
 
-FACE_SATURATION = 100     # HSV saturation above which a blue pixel is the board's face
 PLANE_INLIER_M = 0.002    # points farther than this from the fitted plane are refitted out
 ERODE_PX = 3              # keep off the face's outline, where depth mixes face and background
 
@@ -113,7 +112,7 @@ def locate(station, root_context, X_WB_model: RigidTransform) -> BoardFix:
     yaw = math.atan2(n[1], n[0])
     rpy = RollPitchYaw(X_WB_model.rotation())
     R = RotationMatrix(RollPitchYaw(rpy.roll_angle(), rpy.pitch_angle(), yaw))
-    face_B = station.board_geometry().face_corners("robot")       # person's TL, TR, BR, BL
+    face_B = station.geometry.face_corners("robot")       # person's TL, TR, BR, BL
     top_W = [ray_on_plane(corners[i], K, X_WC, n, d) for i in (0, 1)]
     top_mid_B = (face_B[0] + face_B[1]) / 2
     p = (top_W[0] + top_W[1]) / 2 - R.matrix() @ top_mid_B

@@ -14,15 +14,16 @@ from typing import Any
 
 import cv2
 import numpy as np
-from pydrake.geometry import LightParameter, RenderEngineVtkParams, Rgba
+from pydrake.geometry import LightParameter, Rgba
 from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.systems.framework import Context
 
 from c4drake.game.board import Board
-from c4drake.sim.station import PERSON_CAMERA, ROBOT_CAMERA, Station, StationError, build_station
+from c4drake.sim.errors import StationError
+from c4drake.sim.scenario import PERSON_CAMERA, ROBOT_CAMERA, Scenario, load_scenario
+from c4drake.sim.station import Station, build_station
 
 VIEWS = {"person": PERSON_CAMERA, "robot": ROBOT_CAMERA}
-BACKGROUND = [0.93, 0.93, 0.92]
 
 # Other rooms than the default camera headlight, for robustness checks of the vision.
 LIGHTING: dict[str, list[LightParameter]] = {
@@ -36,11 +37,15 @@ LIGHTING: dict[str, list[LightParameter]] = {
 }
 
 
-def render_params(lighting: str | None = None) -> RenderEngineVtkParams:
-    """VTK settings of the scene: our background, and one of LIGHTING (None: headlight)."""
+def lit_scenario(lighting: str | None = None) -> Scenario:
+    """The scene's scenario with its renderers lit by one of LIGHTING (None: as the scenario says)."""
     if lighting is not None and lighting not in LIGHTING:
         raise StationError(f"unknown lighting {lighting!r}; choose from {', '.join(sorted(LIGHTING))}")
-    return RenderEngineVtkParams(default_clear_color=BACKGROUND, lights=LIGHTING[lighting] if lighting else [])
+    scenario = load_scenario()
+    if lighting is not None:
+        for params in scenario.renderers.values():
+            params.lights = LIGHTING[lighting]
+    return scenario
 
 
 def jitter_pose(X: RigidTransform, rng: random.Random, metres: float = 0.01, degrees: float = 2.0) -> RigidTransform:
@@ -75,10 +80,9 @@ class Renderer:
     """Builds a robot-less scene with spare chips once; `render(board, view)` poses and shoots."""
 
     def __init__(self, *, with_robot: bool = False, lighting: str | None = None,
-                 camera_size: tuple[int, int] = (640, 480), board_pose: RigidTransform | None = None) -> None:
-        self.station = build_station(with_robot=with_robot, spare_chips=True, occluder=True,
-                                     render_params=render_params(lighting), camera_size=camera_size,
-                                     board_pose=board_pose)
+                 board_pose: RigidTransform | None = None) -> None:
+        self.station = build_station(lit_scenario(lighting), with_robot=with_robot, spare_chips=True,
+                                     occluder=True, board_pose=board_pose)
         self.context = self.station.create_context()
 
     def camera_pose(self, view: str = "robot") -> RigidTransform:
@@ -126,7 +130,7 @@ class Renderer:
 
     def render(self, board: Board, view: str = "person") -> np.ndarray:
         """(H, W, 3) uint8 RGB picture of `board` from the person's or the robot's camera."""
-        self.station.set_board(self.context, board)
+        self.station.chips.set_board(self.context, board)
         return render_state(self.station, self.context, view)
 
 

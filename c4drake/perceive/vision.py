@@ -23,6 +23,7 @@ MM = 1000.0  # rectified image: one pixel per millimetre of the face
 
 # HSV (OpenCV: H 0..180, S and V 0..255) classes.
 BLUE_H = (95, 135)
+FACE_SATURATION = 100     # saturation above which a blue pixel is the board's face
 YELLOW_H = (14, 42)
 RED_H_LOW, RED_H_HIGH = 9, 166
 
@@ -64,7 +65,7 @@ def _hsv_classes(hsv: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     h, s, v = hsv[..., 0], hsv[..., 1], hsv[..., 2]
     yellow = (h >= YELLOW_H[0]) & (h <= YELLOW_H[1]) & (s >= 110) & (v >= 50)
     red = ((h <= RED_H_LOW) | (h >= RED_H_HIGH)) & (s >= 120) & (v >= 35)
-    blue = (h >= BLUE_H[0]) & (h <= BLUE_H[1]) & (s >= 100) & (v >= 25)
+    blue = (h >= BLUE_H[0]) & (h <= BLUE_H[1]) & (s >= FACE_SATURATION) & (v >= 25)
     return yellow, red, blue
 
 

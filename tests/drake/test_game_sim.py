@@ -68,7 +68,7 @@ def test_a_missed_column_is_reported_with_what_the_camera_saw(robot):
     """Plan to a board believed one column pitch toward -y: the chip aimed at
     column 3 lands in column 2, and the robot says so instead of claiming success."""
     robot.clear_board()
-    geometry = robot.station.board_geometry()
+    geometry = robot.station.geometry
     X_WB = robot.fix.X_WB if robot.fix is not None else geometry.X_WB
     X_wrong = X_WB @ RigidTransform([0, -geometry.column_pitch, 0])
     honest_planner = robot.planner

@@ -10,14 +10,13 @@ import sys
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw
-from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import MultibodyPlant
 
-from c4drake.robot import nominal_board_pose
+from c4drake.sim.scenario import ROBOT, load_scenario, scene_parser
 from c4drake.sim.station import build_station
 from planning.check import MAX_RELEASE_ERROR_M, check_trajectories
 from planning.ik import AXIS_TOLERANCE, POSITION_TOLERANCE, PoseCache, column_targets, pick_targets, solve_tip
-from planning.model import BAXTER_URL, MODELS_DIR, PlanningModel
+from planning.model import PlanningModel
 from planning.planner import ColumnPlanner
 from planning.scene_frames import frames_from_plant
 from planning.trajectory import CHECK_CLEARANCE
@@ -45,9 +44,7 @@ def planner(frames):
 
 def test_urdf_has_the_published_kinematics_limits_and_actuators():
     plant = MultibodyPlant(0.001)
-    parser = Parser(plant)
-    parser.package_map().AddPackageXml(str(MODELS_DIR / "package.xml"))
-    (baxter,) = parser.AddModelsFromUrl(BAXTER_URL)
+    (baxter,) = scene_parser(plant).AddModelsFromUrl(load_scenario().model_url(ROBOT))
     plant.Finalize()
     for side in ("right", "left"):
         for j, (lo, hi, vel, eff) in PUBLISHED.items():
@@ -149,7 +146,7 @@ def test_trajectory_check_every_column_lands():
 
 
 def test_board_shifted_and_turned_is_located_and_every_column_lands():
-    X_nominal = nominal_board_pose()
+    X_nominal = load_scenario().nominal_board_pose()
     X_moved = RigidTransform(RollPitchYaw(0, 0, math.radians(3)), X_nominal.translation() + [0, 0.03, 0])
     rows = check_trajectories(board_pose=X_moved, locate_board=True, X_WB_prior=X_nominal)
     for r in rows:
@@ -160,7 +157,7 @@ def test_localisation_finds_a_moved_board():
     from c4drake.perceive.localise import locate
     from planning.execute import ArmDriver
 
-    X_nominal = nominal_board_pose()
+    X_nominal = load_scenario().nominal_board_pose()
     for dy, deg in ((-0.03, -3.0), (0.03, -3.0)):
         X_true = RigidTransform(RollPitchYaw(0, 0, math.radians(deg)), X_nominal.translation() + [0, dy, 0])
         station = build_station(board_pose=X_true)

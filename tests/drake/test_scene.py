@@ -7,18 +7,41 @@ import random
 import numpy as np
 import pytest
 from pydrake.math import RigidTransform, RollPitchYaw
+from pydrake.multibody.plant import DiscreteContactApproximation
 
 from c4drake.game.board import RED, YELLOW, Board
-from c4drake.sim.station import ColumnFullError, StationError, build_station, models_dir
+from c4drake.sim.errors import ColumnFullError, StationError
+from c4drake.sim.scenario import load_scenario, models_dir
+from c4drake.sim.station import build_station
 
 
 def test_models_registered_and_found():
     assert (models_dir() / "package.xml").is_file()
     assert (models_dir() / "scene.dmd.yaml").is_file()
+    assert (models_dir() / "scenario.yaml").is_file()
+
+
+def test_the_scenario_sets_the_plant_and_the_cameras(station):
+    assert station.plant.time_step() == 0.001
+    assert station.plant.get_discrete_contact_approximation() == DiscreteContactApproximation.kLagged
+    for name, fov_y in (("robot_camera", 45), ("person_camera", 34)):
+        sensor = station.cameras[name]
+        info = sensor.default_color_render_camera().core().intrinsics()
+        assert (info.width(), info.height()) == (640, 480)
+        assert info.fov_y() == pytest.approx(math.radians(fov_y))
+        X_WOptical = station.plant.GetFrameByName(f"{name}_optical").GetFixedPoseInBodyFrame()
+        assert sensor.default_X_PB().IsExactlyEqualTo(X_WOptical)
+
+
+def test_a_camera_changes_by_an_edit_of_the_scenario():
+    st = build_station(load_scenario(data="cameras: {robot_camera: {width: 320, height: 240}}"), with_robot=False)
+    context = st.create_context()
+    assert st.diagram.GetOutputPort("robot_camera.rgb_image").Eval(context).data.shape[:2] == (240, 320)
+    assert st.diagram.GetOutputPort("person_camera.rgb_image").Eval(context).data.shape[:2] == (480, 640)
 
 
 def test_geometry_read_from_the_model_is_to_scale(station):
-    g = station.board_geometry()
+    g = station.geometry
     assert (g.rows, g.columns) == (6, 7)
     assert 0.037 <= g.column_pitch <= 0.040
     assert g.row_pitch == pytest.approx(2 * g.chip_radius)
@@ -38,11 +61,11 @@ def test_geometry_read_from_the_model_is_to_scale(station):
 
 def test_parked_chips_do_not_touch_and_are_off_board(station):
     ctx = station.create_context()
-    pos = np.array([station.chip_pose(ctx, ch.index).translation() for ch in station.chips])
+    pos = np.array([station.chips.pose(ctx, ch.index).translation() for ch in station.chips])
     d = np.linalg.norm(pos[:, None] - pos[None], axis=2) + np.eye(len(pos))
     assert d.min() > 2 * station.geometry.chip_radius + 0.005
-    assert station.read_board(ctx).grid.sum() == 0
-    assert all(station.is_parked(ctx, ch.index) for ch in station.chips)
+    assert station.chips.read_board(ctx).grid.sum() == 0
+    assert all(station.chips.is_parked(ctx, ch.index) for ch in station.chips)
 
 
 def test_every_column_takes_six_chips_then_refuses(station):
@@ -52,14 +75,14 @@ def test_every_column_takes_six_chips_then_refuses(station):
     for c in range(7):
         for k in range(6):
             colour = YELLOW if (c + k) % 2 == 0 else RED
-            cell = station.drop_chip(sim, c, colour)
+            cell = station.chips.drop(sim, c, colour)
             assert cell == (expected.drop(c, colour), c)
-        assert len(station.chips_in_column(ctx, c)) == 6
+        assert len(station.chips.in_column(ctx, c)) == 6
         with pytest.raises(ColumnFullError, match=f"column {c} is full"):
-            station.drop_chip(sim, c, YELLOW)
-    assert np.array_equal(station.read_board(ctx).grid, expected.grid)
+            station.chips.drop(sim, c, YELLOW)
+    assert np.array_equal(station.chips.read_board(ctx).grid, expected.grid)
     with pytest.raises(StationError, match="no yellow chip left"):
-        station.next_unused_chip(ctx, "yellow")
+        station.chips.next_unused(ctx, "yellow")
 
 
 def test_a_seventh_chip_physically_stays_out_of_the_grid(station):
@@ -67,13 +90,13 @@ def test_a_seventh_chip_physically_stays_out_of_the_grid(station):
     ctx = sim.get_mutable_context()
     g = station.geometry
     for k in range(6):
-        station.drop_chip(sim, 5, YELLOW if k % 2 else RED)
-    seventh = station.next_unused_chip(ctx, YELLOW)
-    assert station.drop_chip(sim, 5, YELLOW, check_full=False) is None
-    p = station.chip_in_board(ctx, seventh)
+        station.chips.drop(sim, 5, YELLOW if k % 2 else RED)
+    seventh = station.chips.next_unused(ctx, YELLOW)
+    assert station.chips.drop(sim, 5, YELLOW, check_full=False) is None
+    p = station.chips.in_board(ctx, seventh)
     assert p[2] > g.rim_z, "the 7th chip must rest on top, not inside the grid"
     assert abs(p[1] - g.X_BSlot[5].translation()[1]) < g.column_pitch / 2
-    assert station.read_board(ctx).heights == [0, 0, 0, 0, 0, 6, 0]
+    assert station.chips.read_board(ctx).heights == [0, 0, 0, 0, 0, 6, 0]
 
 
 def test_random_thirty_move_game_lands_every_chip_in_its_cell(station):
@@ -86,49 +109,49 @@ def test_random_thirty_move_game_lands_every_chip_in_its_cell(station):
     for _ in range(30):
         c = rng.choice(expected.legal_moves())
         row = expected.drop(c, player)
-        assert station.drop_chip(sim, c, player) == (row, c)
+        assert station.chips.drop(sim, c, player) == (row, c)
         player = RED if player == YELLOW else YELLOW
     # Poses in the plant: every chip of the game near its cell's centre, axis along board x.
     grid = np.zeros((6, 7), dtype=np.int8)
     for ch in station.chips:
-        if station.is_parked(ctx, ch.index):
+        if station.chips.is_parked(ctx, ch.index):
             continue
-        r, c = station.cell_of(ctx, ch.index)
-        X = station.chip_pose(ctx, ch.index)
+        r, c = station.chips.cell_of(ctx, ch.index)
+        X = station.chips.pose(ctx, ch.index)
         assert np.linalg.norm(X.translation() - g.X_WCell(r, c).translation()) < 0.004
         axis = X.rotation().col(2)
         assert abs(axis @ g.X_WB.rotation().col(0)) > 0.99
         grid[r, c] = ch.colour
     assert np.array_equal(grid, expected.grid)
-    in_play = [ch.index for ch in station.chips if not station.is_parked(ctx, ch.index)]
+    in_play = [ch.index for ch in station.chips if not station.chips.is_parked(ctx, ch.index)]
     assert len(in_play) == 30
     # Freed again, the stacks must still stand (their contacts come back), then lock again.
-    station.unlock_chips(ctx, in_play)
-    station.settle(sim, in_play, max_time=1.0)
-    assert sorted(station.lock_settled(ctx)) == sorted(in_play)
-    assert np.array_equal(station.read_board(ctx).grid, expected.grid)
+    station.chips.unlock(ctx, in_play)
+    station.chips.settle(sim, in_play, max_time=1.0)
+    assert sorted(station.chips.lock_settled(ctx)) == sorted(in_play)
+    assert np.array_equal(station.chips.read_board(ctx).grid, expected.grid)
 
 
 def test_moved_board_moves_its_frames_and_drops_follow():
     X = RigidTransform(RollPitchYaw(0, 0, math.radians(3)), [0.75, 0.03, 0.75])
     st = build_station(with_robot=False, board_pose=X)
-    g = st.board_geometry()
+    g = st.geometry
     assert np.allclose(g.X_WB.GetAsMatrix4(), X.GetAsMatrix4())
     sim = st.make_simulator()
-    assert st.drop_chip(sim, 6, RED) == (0, 6)
+    assert st.chips.drop(sim, 6, RED) == (0, 6)
     ctx = sim.get_context()
-    (dropped,) = [ch.index for ch in st.chips if not st.is_parked(ctx, ch.index)]
-    assert np.linalg.norm(st.chip_pose(ctx, dropped).translation() - g.X_WCell(0, 6).translation()) < 0.004
+    (dropped,) = [ch.index for ch in st.chips if not st.chips.is_parked(ctx, ch.index)]
+    assert np.linalg.norm(st.chips.pose(ctx, dropped).translation() - g.X_WCell(0, 6).translation()) < 0.004
 
 
 def test_bad_requests_are_clear_errors(station):
     sim = station.make_simulator()
     with pytest.raises(StationError, match="column 7 is not on the board"):
-        station.drop_chip(sim, 7, YELLOW)
+        station.chips.drop(sim, 7, YELLOW)
     with pytest.raises(StationError, match="unknown chip colour"):
-        station.drop_chip(sim, 0, "green")
+        station.chips.drop(sim, 0, "green")
     with pytest.raises(StationError, match="no robot"):
-        station.grasp(sim.get_mutable_context(), 0)
+        station.hand.grasp(sim.get_mutable_context(), 0)
 
 
 def test_robot_station_ports_frames_and_feeder(robot_station):
@@ -137,34 +160,34 @@ def test_robot_station_ports_frames_and_feeder(robot_station):
         assert name in st.ports
     assert st.plant.HasFrameNamed("pick", st.plant.GetModelInstanceByName("feeder"))
     ctx = st.create_context()
-    i = st.present_chip(ctx, RED)
+    i = st.chips.present(ctx, RED)
     assert st.chips[i].colour == RED
     pick = st.plant.GetFrameByName("pick", st.plant.GetModelInstanceByName("feeder")).CalcPoseInWorld(
         st.plant_context(ctx))
-    X = st.chip_pose(ctx, i)
+    X = st.chips.pose(ctx, i)
     assert np.allclose(X.translation(), pick.translation())
     assert abs(X.rotation().col(2) @ np.array([1.0, 0, 0])) > 0.999
     assert 0.05 <= pick.translation()[2] - 0.75 <= 0.1
     # The presented chip stays put in its cradle when time runs.
     sim = st.make_simulator(ctx)
     sim.AdvanceTo(0.3)
-    assert np.linalg.norm(st.chip_pose(ctx, i).translation() - pick.translation()) < 1e-3
+    assert np.linalg.norm(st.chips.pose(ctx, i).translation() - pick.translation()) < 1e-3
 
 
 def test_suction_weld_holds_then_releases_a_chip(robot_station):
     st = robot_station
     sim = st.make_simulator()
     ctx = sim.get_mutable_context()
-    i = st.present_chip(ctx, YELLOW)
-    st.grasp(ctx, i)
-    assert st.held_chip() == i
+    i = st.chips.present(ctx, YELLOW)
+    st.hand.grasp(ctx, i)
+    assert st.hand.held_chip() == i
     sim.AdvanceTo(0.6)
     pc = st.plant_context(ctx)
     X_WTip = st.plant.GetFrameByName("right_suction_tip", st.baxter).CalcPoseInWorld(pc)
-    X_TipChip = X_WTip.inverse() @ st.chip_pose(ctx, i)
+    X_TipChip = X_WTip.inverse() @ st.chips.pose(ctx, i)
     g = st.geometry
     assert np.allclose(X_TipChip.translation(), [0, 0, g.chip_thickness / 2 + 0.0005], atol=2e-3)
-    assert st.release(ctx) == i and st.held_chip() is None
-    z0 = st.chip_pose(ctx, i).translation()[2]
+    assert st.hand.release(ctx) == i and st.hand.held_chip() is None
+    z0 = st.chips.pose(ctx, i).translation()[2]
     sim.AdvanceTo(0.8)
-    assert st.chip_pose(ctx, i).translation()[2] < z0 - 0.05  # it falls once released
+    assert st.chips.pose(ctx, i).translation()[2] < z0 - 0.05  # it falls once released

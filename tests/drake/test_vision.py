@@ -179,9 +179,9 @@ def test_reads_a_live_simulation_through_the_robot_camera():
     st = build_station(with_robot=False)
     sim = st.make_simulator()
     for c, colour in ((3, YELLOW), (3, RED), (0, YELLOW), (6, RED), (2, YELLOW)):
-        st.drop_chip(sim, c, colour)
+        st.chips.drop(sim, c, colour)
     result = read_board(render_state(st, sim.get_context(), "robot"))
-    _check(result, st.read_board(sim.get_context()))
+    _check(result, st.chips.read_board(sim.get_context()))
 
 
 def test_halfblocks_are_24_bit_colour_text(renderer):
