@@ -8,7 +8,7 @@ from typing import Any
 
 from c4drake.experiments.agreement import game_outcomes
 from c4drake.game.rules import RuleSet, standard
-from c4drake.learn.learner import ALL
+from c4drake.learn.questions import ALL
 from c4drake.learn.session import teach
 from c4drake.learn.teacher import SimulatedTeacher
 
