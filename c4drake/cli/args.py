@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import math
+from pathlib import Path
 
 MAX_DIGITS = 9
 
@@ -73,4 +74,23 @@ def teacher_noise(text: str) -> float:
         raise argparse.ArgumentTypeError(f"expected a probability, got {text!r}") from None
     if not 0.0 <= value < 0.5:
         raise argparse.ArgumentTypeError(f"noise must be in [0, 0.5), got {text}")
+    return value
+
+
+IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp")
+
+
+def image_path(text: str) -> Path:
+    """Where a picture goes: a file name with an image extension."""
+    path = Path(text)
+    if path.suffix.lower() not in IMAGE_SUFFIXES:
+        raise argparse.ArgumentTypeError(f"{text!r} needs an image extension ({', '.join(IMAGE_SUFFIXES)})")
+    return path
+
+
+def picture_width(text: str) -> int:
+    """A terminal picture's width in characters: 8 to 400."""
+    value = count(text)
+    if not 8 <= value <= 400:
+        raise argparse.ArgumentTypeError(f"must be 8 to 400 characters, got {value}")
     return value

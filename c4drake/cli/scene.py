@@ -4,18 +4,19 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-from pathlib import Path
 
-from c4drake.game.board import Board, BoardError
+from c4drake.cli.args import image_path, picture_width
+from c4drake.game.board import Board
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("render", help="draw a board (board text file) as a camera picture")
     p.add_argument("board_file", metavar="BOARD.txt", help="board text, top row first (or a JSON list)")
-    p.add_argument("--view", choices=("person", "robot"), default="person")
-    p.add_argument("--out", metavar="FILE.png", help="write the picture here")
+    p.add_argument("--view", choices=("person", "robot"), default="robot",
+                   help="whose camera: the robot's (default; what `read` reads) or the person's")
+    p.add_argument("--out", metavar="FILE.png", type=image_path, help="write the picture here (.png, .jpg, .bmp)")
     p.add_argument("--terminal", action="store_true", help="also print it as colour half-blocks")
-    p.add_argument("--width", type=int, default=56, help="half-block width in characters")
+    p.add_argument("--width", type=picture_width, default=56, help="half-block width in characters (8-400)")
     p.set_defaults(func=_render)
     r = sub.add_parser("read", help="read the board from a robot-camera picture")
     r.add_argument("image", metavar="FILE.png")
@@ -24,29 +25,12 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     r.set_defaults(func=_read)
 
 
-def read_board_file(path: str | Path) -> Board:
-    """Board text of the spec from a file: plain lines, or a JSON list of row strings."""
-    try:
-        text = Path(path).read_text()
-    except OSError as e:
-        raise BoardError(f"{path}: cannot read ({e.strerror})") from None
-    stripped = text.strip()
-    if stripped.startswith("["):
-        try:
-            rows = json.loads(stripped)
-        except json.JSONDecodeError as e:
-            raise BoardError(f"{path}: bad JSON board ({e.msg})") from None
-        if not isinstance(rows, list):
-            raise BoardError(f"{path}: a JSON board must be a list of row strings")
-        return Board.from_text(rows)
-    return Board.from_text(stripped)
-
-
 def _render(args: argparse.Namespace) -> int:
     if not args.out and not args.terminal:
         raise ValueError("say where the picture goes: --out FILE.png and/or --terminal")
-    board = read_board_file(args.board_file)
-    from c4drake.perceive.render import Renderer, save_png, to_halfblocks
+    board = Board.load(args.board_file)
+    from c4drake.perceive.render import Renderer, save_png
+    from dialogue.pictures import to_halfblocks
     renderer = Renderer()
     image = renderer.render(board, args.view)
     if args.out:

@@ -3,7 +3,6 @@
 The robot asks its questions with pictures of hypothetical boards, so one
 `Renderer` builds the scene diagram once and then only poses chips in their
 cells and evaluates a camera port (tens of milliseconds per picture).
-`to_halfblocks` turns a picture into 24-bit-colour terminal text.
 """
 from __future__ import annotations
 
@@ -119,11 +118,6 @@ class Renderer:
         x1, y1 = np.minimum(np.ceil(hi + pad), [w, h]).astype(int)
         return int(x0), int(y0), int(x1), int(y1)
 
-    def halfblocks(self, board: Board, view: str = "person", width: int = 48) -> str:
-        """The board's picture cropped to the board, as terminal half-block text."""
-        x0, y0, x1, y1 = self.board_box(view)
-        return to_halfblocks(self.render(board, view)[y0:y1, x0:x1], width)
-
     def place_occluder(self, X_W: RigidTransform | None) -> None:
         """A cardboard box at world pose X_W in the pictures (None removes it)."""
         self.station.place_occluder(self.context, X_W)
@@ -146,26 +140,6 @@ def load_png(path: str | Path) -> np.ndarray:
     if bgr is None:
         raise OSError(f"{path}: not a readable image")
     return cv2.cvtColor(bgr, cv2.COLOR_BGR2RGB)
-
-
-def to_halfblocks(image_rgb: np.ndarray, width: int = 64) -> str:
-    """Terminal text: each character '▀' shows two pixels (24-bit ANSI fg top, bg bottom)."""
-    img = np.asarray(image_rgb)
-    if img.ndim != 3 or img.shape[2] < 3 or img.shape[0] < 2:
-        raise ValueError("to_halfblocks needs an (H, W, 3) RGB image")
-    img = np.ascontiguousarray(img[:, :, :3], dtype=np.uint8)
-    h, w = img.shape[:2]
-    width = max(4, int(width))
-    rows = max(1, round(h * width / w / 2))
-    small = cv2.resize(img, (width, 2 * rows), interpolation=cv2.INTER_AREA)
-    lines = []
-    for y in range(0, 2 * rows, 2):
-        parts = []
-        for x in range(width):
-            (r1, g1, b1), (r2, g2, b2) = small[y, x], small[y + 1, x]
-            parts.append(f"\x1b[38;2;{r1};{g1};{b1}m\x1b[48;2;{r2};{g2};{b2}m\u2580")
-        lines.append("".join(parts) + "\x1b[0m")
-    return "\n".join(lines)
 
 
 def board_picture(board: Board, view: str = "person", renderer: Renderer | None = None) -> np.ndarray:

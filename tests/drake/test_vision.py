@@ -15,18 +15,10 @@ from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
 from c4drake import cli
 from c4drake.game.board import RED, YELLOW, Board
-from c4drake.perceive.render import (
-    LIGHTING,
-    Renderer,
-    add_noise,
-    jitter_pose,
-    load_png,
-    render_state,
-    save_png,
-    to_halfblocks,
-)
+from c4drake.perceive.render import LIGHTING, Renderer, add_noise, jitter_pose, load_png, render_state, save_png
 from c4drake.perceive.vision import detect_board_corners, locate_board, read_board
 from c4drake.sim.station import build_station
+from dialogue.pictures import to_halfblocks
 
 
 def legal_board(rng: random.Random) -> Board:
@@ -192,7 +184,8 @@ def test_halfblocks_are_24_bit_colour_text(renderer):
     assert all(line.count("\u2580") == 40 for line in lines)
     assert "\x1b[38;2;" in text and "\x1b[48;2;" in text and text.endswith("\x1b[0m")
     # The yellow chip shows up in the cropped board picture's text.
-    assert "m\u2580" in renderer.halfblocks(Board.from_moves("3"), "person", width=30)
+    x0, y0, x1, y1 = renderer.board_box("person")
+    assert "m\u2580" in to_halfblocks(image[y0:y1, x0:x1], width=30)
 
 
 def test_render_and_read_commands_round_trip(tmp_path, capsys):
