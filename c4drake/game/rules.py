@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any, Iterable, Sequence
 
 from c4drake.game.board import RED, YELLOW, Board, BoardError, other
+from c4drake.game.storage import write_text
 
 FORMAT = "c4drake.rules/1"
 CHIPS = ("own", "other", "empty")
@@ -303,12 +304,8 @@ class RuleSet:
         return json.dumps(self.to_dict(), indent=1)
 
     def save(self, path: str | Path) -> None:
-        """Write atomically, so a crash mid-write never loses the old file."""
-        path = Path(path)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(self.dumps() + "\n")
-        tmp.replace(path)
+        """Write atomically and check it (game.storage): a failure never loses the old file."""
+        write_text(path, self.dumps() + "\n")
 
     # -- win tests --------------------------------------------------------
     def new_board(self) -> Board:
