@@ -11,8 +11,9 @@ import json
 import sys
 from pathlib import Path
 
-from c4drake.cli.args import positive_int, teacher_noise, seconds, seed
+from c4drake.cli.args import positive_int, seconds, seed, teacher_noise
 from c4drake.game.rules import RuleSet
+from c4drake.game.storage import write_json
 from c4drake.search.levels import LEVEL_NAMES, parse_level
 
 
@@ -26,6 +27,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--budget", type=positive_int, default=15, help="most questions per condition (default 15)")
     p.add_argument("--noise", type=teacher_noise, default=0.0, help="chance the teacher answers a question wrongly")
     p.add_argument("--report", type=Path, help="write a JSON report of the session here")
+    p.add_argument("--transcript", type=Path, metavar="T.json",
+                   help="write every demonstration and question, with the tree operations behind it, here")
     p.add_argument("--quiet", action="store_true", help="do not print the transcript")
     p.set_defaults(func=_teach)
 
@@ -64,14 +67,16 @@ def _teach(args: argparse.Namespace) -> int:
     rules.save(args.out)
     summary = {"conditions": [{"name": c["name"], "questions": c["questions"]} for c in report["conditions"]],
                "questions_total": report["questions_total"]}
+    transcript = report.pop("transcript")
+    if args.transcript:
+        write_json(args.transcript, transcript)
     if args.report:
         full = dict(report)
         full["details"] = report["conditions"]
         full.update(summary)
         full["noise"] = args.noise
         full["teacher_flipped"] = teacher.flipped
-        args.report.parent.mkdir(parents=True, exist_ok=True)
-        args.report.write_text(json.dumps(full, indent=1) + "\n")
+        write_json(args.report, full)
     print(f"learned {len(rules.conditions)} condition(s) with {report['questions_total']} questions; "
           f"wrote {args.out}", file=sys.stderr if not args.quiet else sys.stdout)
     return 0

@@ -16,9 +16,10 @@ import numpy as np
 
 from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.learn.answers import AnswerLog
-from c4drake.learn.composer import Assign, Composer
+from c4drake.learn.composer import Composer, moved
 from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import PRIOR_EMPTY, Cell, VersionSpace
+from c4drake.learn.hypothetical import Assign
 from c4drake.learn.questions import Candidate, CleanForm, Offset, Question, QuestionMaker
 from c4drake.learn.wording import noun_at, shift_words
 
@@ -148,14 +149,14 @@ class CleanQuestions(QuestionMaker):
             base = dict(chips)
             removed, turned = self.red_change(base, plan.reds)
             base |= self._fill_colours(fill, v) if fill else {}
-            assign = {(r + dr, c + dc): val for (r, c), val in base.items()}
+            assign = moved(base, at)
             clear = [(r + dr, c + dc) for r, c in (self.empties.open - fill) | self.empties.required]
             if (dr, dc) != (0, 0):
                 clear += [p for p in self.yellow if p not in assign]
             if not clean(self.composer.sure_grid(assign, clear)):
                 continue  # the fixed cells alone already match elsewhere: no layout can be clean
-            board = self.composer.compose(assign, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
-            if board is None:
+            made = self.composer.compose(base, at, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
+            if made is None:
                 continue
             kinds: list[str] = []
             words = []
@@ -173,8 +174,7 @@ class CleanQuestions(QuestionMaker):
                 words.append(f"dropped chips into {noun_at('empty cell', fill)}"
                              + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
             text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
-            return self.question(tuple(kinds), board, YELLOW, text, CleanForm(fill, plan.reds, at),
-                                 shift=dc if dr == 0 else 0)
+            return self.question(tuple(kinds), made, YELLOW, text, CleanForm(fill, plan.reds, at))
         return None
 
     def _fill_colours(self, fill: frozenset[Cell], v: int) -> Assign:

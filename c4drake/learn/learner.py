@@ -15,7 +15,9 @@ hypotheses consistent with the answers is kept exactly (chips, placement and
 winners explicitly; empty cells by group tests, and every earlier answer is
 read again whenever those settle more cells); a question is only asked when
 some remaining hypotheses say yes and others no, weighted by a prior that
-demonstrated yellow chips matter and red ones are supports. The paper's order
+demonstrated yellow chips matter and red ones are supports. Every question's board is the image of a branch made from the
+demonstration's branch by the game tree's operations
+(:mod:`~c4drake.learn.hypothetical`). The paper's order
 is kept: first a combined placement-and-colour question expected to be "yes"
 (the pattern moved diagonally with the colours swapped), then each yellow chip,
 then one combined "clean" question (pattern moved, doubtful red chips taken
@@ -41,7 +43,7 @@ from dataclasses import dataclass
 from typing import Any, Sequence
 
 from c4drake.game.board import EMPTY, RED, YELLOW, Board
-from c4drake.game.gametree import GameTree, board_to_branch
+from c4drake.game.gametree import GameTree
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.learn.answers import AnswerLog
 from c4drake.learn.clean import CleanQuestions
@@ -76,7 +78,9 @@ class ConditionLearner:
     """
 
     def __init__(self, demo: Board, known: RuleSet | None = None, budget: int = 15,
-                 question_types: Sequence[str] = ALL) -> None:
+                 question_types: Sequence[str] = ALL, tree: GameTree | None = None) -> None:
+        """``tree``: the game the pre-win answers set up (default: two players taking turns on
+        ``demo``'s board); the demonstration becomes a branch of it."""
         unknown = [t for t in question_types if t not in ALL]
         if unknown:
             raise ValueError(f"unknown question type {unknown[0]!r} (choose from {', '.join(ALL)})")
@@ -90,15 +94,18 @@ class ConditionLearner:
         self.known = known if known is not None and known.conditions else None
         self.budget = budget
         self.types = tuple(question_types)
-        self.tree = GameTree(2, True, self.columns, self.rows)
-        self.demo_branch = board_to_branch(demo, pad=True)
+        self.tree = tree or GameTree(2, True, self.columns, self.rows)
+        if (self.tree.rows, self.tree.columns) != (self.rows, self.columns):
+            raise ValueError(f"the demonstration is {self.rows} x {self.columns}, the game's board "
+                             f"{self.tree.rows} x {self.tree.columns}")
+        self.demo_branch = self.tree.from_board(demo, pad=True)
         self.yellow = demo.chips(YELLOW)
         self.red = demo.chips(RED)
         self.vs = VersionSpace(self.yellow, self.red, self.rows, self.columns,
                                fix_yellow="p1_count" not in self.types, fix_red="p2_actions" not in self.types,
                                fix_shown="p1_translation" not in self.types, fix_colour="colour" not in self.types)
         self.empties = EmptyCells(demo, asked="either_actions" in self.types)
-        self.composer = Composer(self.rows, self.columns, self.known)
+        self.composer = Composer(self.demo, self.demo_branch, self.known)
         self.answers = AnswerLog(self.vs, self.empties)
         self.plain = PlainQuestions(self.demo, self.types, self.vs, self.empties, self.composer)
         self.clean = CleanQuestions(self.demo, self.types, self.vs, self.empties, self.composer, self.answers)
@@ -202,9 +209,9 @@ class ConditionLearner:
         assign = {(ar + dr, ac + dc): {"own": YELLOW, "other": RED, "empty": EMPTY}[kind]
                   for dr, dc, kind in reading.cells}
         for variant in range(4):
-            board = self.composer.compose(assign, (), variant)
-            if board is not None and not self.composer.known_win(board, YELLOW):
-                return board
+            made = self.composer.compose(assign, (0, 0), (), variant)
+            if made is not None and not self.composer.known_win(made.board, YELLOW):
+                return made.board
         return self.demo.copy()
 
     def unconfirmed(self) -> list[str]:

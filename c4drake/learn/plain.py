@@ -87,18 +87,17 @@ class PlainQuestions(QuestionMaker):
             for swap in ((False, True) if can_w else (False,)):
                 if (dr, dc) == (0, 0) and not swap:
                     continue
-                assign = {}
-                for (r, c), v in chips.items():
-                    assign[(r + dr, c + dc)] = other(v) if swap else v
+                base = {cell: other(v) if swap else v for cell, v in chips.items()}
                 # the open empty cells travel with the pattern and stay empty, so that the
                 # answer says where the pattern may go whatever those cells turn out to need
                 if len(moved(self.empties.open, dr, dc)) < len(self.empties.open):
                     continue
                 clear = moved(self.empties.required, dr, dc) + moved(self.empties.open, dr, dc)
                 if (dr, dc) != (0, 0):
-                    clear += [p for p in self.yellow if p not in assign]
-                board = self.composer.compose(assign, clear, variant, player=RED if swap else YELLOW)
-                if board is None:
+                    landed = {(r + dr, c + dc) for r, c in base}
+                    clear += [p for p in self.yellow if p not in landed]
+                made = self.composer.compose(base, (dr, dc), clear, variant, player=RED if swap else YELLOW)
+                if made is None:
                     continue
                 kinds: tuple[str, ...] = ()
                 words = []
@@ -110,8 +109,8 @@ class PlainQuestions(QuestionMaker):
                 if swap:
                     kinds += ("colour",)
                     words.append("I swapped the colours (red now has yellow's chips)")
-                yield self.question(kinds, board, RED if swap else YELLOW, " and ".join(words),
-                                    ShiftForm(dr == 0, dc == 0, swap), shift=dc if dr == 0 else 0)
+                yield self.question(kinds, made, RED if swap else YELLOW, " and ".join(words),
+                                    ShiftForm(dr == 0, dc == 0, swap))
 
     def _counts(self, variant: int, reask: Question | None) -> Iterator[Question]:
         """One yellow chip changed into red. When asking again (after a surprising answer)
@@ -128,19 +127,19 @@ class PlainQuestions(QuestionMaker):
             if self.vs.bit_status(i) != "open":
                 continue
             for dr, dc in offsets:
-                assign = {(r + dr, c + dc): v for (r, c), v in self.demo_assign().items()}
-                assign[(p[0] + dr, p[1] + dc)] = RED
-                moved = [(r + dr, c + dc) for r, c in self.empties.cells
-                         if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
+                base = self.demo_assign()
+                base[p] = RED
+                moved_empties = [(r + dr, c + dc) for r, c in self.empties.cells
+                                 if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
                 req = [(r + dr, c + dc) for r, c in self.empties.required]
-                if (any(not (0 <= r < self.rows and 0 <= c < self.columns) for r, c in assign)
+                if (any(not (0 <= r + dr < self.rows and 0 <= c + dc < self.columns) for r, c in base)
                         or len(req) < len(self.empties.required)):
                     continue
-                opened = [q for q in moved if (q[0] - dr, q[1] - dc) in self.empties.open]
-                board = self.composer.compose(assign, req, variant, soft_clear=opened)
-                if board is not None:
+                opened = [q for q in moved_empties if (q[0] - dr, q[1] - dc) in self.empties.open]
+                made = self.composer.compose(base, (dr, dc), req, variant, soft_clear=opened)
+                if made is not None:
                     where = "" if (dr, dc) == (0, 0) else " (on a copy moved " + shift_words(dr, dc) + ")"
-                    yield self.question(("p1_count",), board, YELLOW,
+                    yield self.question(("p1_count",), made, YELLOW,
                                         f"I changed the yellow chip at {cell_words([p])} into a red one{where}",
                                         CountForm(p))
 
@@ -157,18 +156,18 @@ class PlainQuestions(QuestionMaker):
         def build(group: Sequence[Cell]) -> Question | None:
             key = tuple(sorted(group))
             if key not in built:
-                assign = self.demo_assign()
-                removed, turned = self.red_change(assign, group)
-                board = self.composer.compose(assign, sorted(self.empties.required), variant,
-                                              soft_clear=sorted(self.empties.open))
+                base = self.demo_assign()
+                removed, turned = self.red_change(base, group)
+                made = self.composer.compose(base, (0, 0), sorted(self.empties.required), variant,
+                                             soft_clear=sorted(self.empties.open))
                 q = None
-                if board is not None:
+                if made is not None:
                     words = []
                     if removed:
                         words.append(f"I took away {noun_at('red chip', removed)}")
                     if turned:
                         words.append(f"I changed {noun_at('red chip', turned)} into yellow")
-                    q = self.question(("p2_actions",), board, YELLOW, " and ".join(words), RedForm(key))
+                    q = self.question(("p2_actions",), made, YELLOW, " and ".join(words), RedForm(key))
                 built[key] = q
             return built[key]
 

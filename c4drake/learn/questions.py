@@ -15,12 +15,17 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from c4drake.game.board import EMPTY, NAME, RED, YELLOW, Board
-from c4drake.game.gametree import Branch, board_to_branch
-from c4drake.learn.composer import Assign, Composer
+from c4drake.game.gametree import Branch
+from c4drake.game.operations import Operation
+from c4drake.learn.composer import Composer
 from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import Cell, VersionSpace
+from c4drake.learn.hypothetical import Assign, Hypothetical
 
 ALL: tuple[str, ...] = ("p1_count", "p1_translation", "p2_actions", "either_actions", "colour")
+# the teaching transcript's names for the question types (a contract)
+TRANSCRIPT_TYPES = {"p1_count": "count", "p1_translation": "translation", "p2_actions": "other-player",
+                    "either_actions": "either-player", "colour": "colour"}
 Offset = tuple[int, int]
 
 
@@ -65,8 +70,8 @@ class Question:
     """One yes/no question: "Is this (hypothetical) board a win for yellow/red?"
 
     ``kind`` is the main question type (one of ``ALL``), ``kinds`` every type
-    the board tests at once; ``calls`` are the game-tree manipulations that
-    turn the demonstrated branch into ``branch``, in a person-readable form.
+    the board tests at once; ``operations`` are the game tree's operations that
+    turn the demonstrated branch into ``branch``, whose board is ``board``.
     ``base`` (clean questions): every hypothesis's answer for the pattern where
     it was put; ``expected``: the answer the likeliest general hypothesis gives.
     """
@@ -75,13 +80,23 @@ class Question:
     branch: Branch
     board: Board
     player: int
-    calls: list[str]
+    operations: tuple[Operation, ...]
     text: str
     change: str
     kinds: tuple[str, ...] = ()
     form: Form | None = field(default=None, repr=False)
     base: np.ndarray | None = field(default=None, repr=False, compare=False)
     expected: bool | None = field(default=None, repr=False, compare=False)
+
+    @property
+    def calls(self) -> list[str]:
+        """The operations in the paper's notation, e.g. ``translate(1, +2)``."""
+        return [str(o) for o in self.operations]
+
+    @property
+    def type(self) -> str:
+        """The transcript's name for the main question type."""
+        return TRANSCRIPT_TYPES[self.kind]
 
 
 @dataclass
@@ -149,35 +164,8 @@ class QuestionMaker:
                 removed.append((r, c))
         return removed, turned
 
-    def question(self, kinds: tuple[str, ...], board: Board, player: int, change: str, form: Form,
-                 shift: int = 0) -> Question:
-        """The question "is ``board`` a win for ``player``?", made by ``change`` (``shift``:
-        the columns the pattern moved along its row, said as a translation)."""
-        return Question(kind=kinds[0], branch=board_to_branch(board), board=board, player=player,
-                        calls=self.calls(board, shift), text=f"Is this a win for {NAME[player]}?",
+    def question(self, kinds: tuple[str, ...], made: Hypothetical, player: int, change: str, form: Form) -> Question:
+        """The question "is ``made``'s board a win for ``player``?", made by ``change``."""
+        return Question(kind=kinds[0], branch=made.branch, board=made.board, player=player,
+                        operations=made.operations, text=f"Is this a win for {NAME[player]}?",
                         change=change, kinds=kinds, form=form)
-
-    def calls(self, board: Board, shift: int = 0) -> list[str]:
-        """The manipulations that turn the demonstrated branch into ``board``'s, readable."""
-        calls: list[str] = []
-        stacks = [[int(self.demo.grid[r, c]) for r in range(self.demo.heights[c])] for c in range(self.columns)]
-        if shift and all(0 <= c + shift < self.columns for c in range(self.columns) if stacks[c]):
-            for p in (YELLOW, RED):
-                if self.demo.count(p):
-                    calls.append(f"translate({p}, {shift:+d})")
-            moved = [[] for _ in range(self.columns)]
-            for c in range(self.columns):
-                if stacks[c]:
-                    moved[c + shift] = stacks[c]
-            stacks = moved
-        for c in range(self.columns):
-            want = [int(board.grid[r, c]) for r in range(board.heights[c])]
-            have = stacks[c]
-            k = 0
-            while k < min(len(want), len(have)) and want[k] == have[k]:
-                k += 1
-            for v in reversed(have[k:]):
-                calls.append(f"remove_action({c}, {v})")
-            for v in want[k:]:
-                calls.append(f"add_action({c}, {v})")
-        return calls

@@ -11,7 +11,7 @@ from __future__ import annotations
 import time
 from typing import Any, Callable, NamedTuple, Sequence
 
-from c4drake.game.board import Board
+from c4drake.game.board import YELLOW, Board
 from c4drake.game.gametree import GameTree
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.game.words import unique_name
@@ -37,6 +37,13 @@ class TeachResult(NamedTuple):
     report: dict[str, Any]
 
 
+def transcript_entry(demonstration: int, q: Question, answer: bool) -> dict[str, Any]:
+    """One question as the teaching transcript keeps it (a contract: docs/gametree.md says how
+    its operations, applied to the demonstration's branch, give its board)."""
+    return {"demonstration": demonstration, "board": q.board.to_text(), "player": q.player, "asks": "win",
+            "answer": bool(answer), "type": q.type, "operations": [o.to_json() for o in q.operations]}
+
+
 def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
           log: Callable[[str], None] | None = None, max_conditions: int = 12) -> TeachResult:
     """A whole teaching session against ``teacher`` (see ``SimulatedTeacher``).
@@ -45,7 +52,9 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
     stated-back check, then "is there another way to win?" until the teacher
     says no. A condition the teacher rejects is dropped and demonstrated again.
     Each report entry holds ``cpu_seconds``, the process CPU time that condition took
-    (its questions, answers and the stated-back check), so speed can be checked per condition.
+    (its questions, answers and the stated-back check), so speed can be checked per condition;
+    ``report["transcript"]`` holds every demonstration and every question with the tree
+    operations that made its board.
     """
     say = log or (lambda s: None)
     players = teacher.players()
@@ -55,9 +64,11 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
     if players != 2 or not alternating:
         raise ValueError("I can only learn Connect Four variants: two players taking turns")
     rows, cols = teacher.truth.rows, teacher.truth.columns
-    GameTree(players, alternating, cols, rows)
+    tree = GameTree(players, alternating, cols, rows)  # the model every demonstration is a branch of
     conditions: list[Condition] = []
-    report: dict[str, Any] = {"conditions": [], "questions_total": 0, "rejected": 0, "contradictions": 0}
+    transcript: dict[str, list[dict[str, Any]]] = {"demonstrations": [], "questions": []}
+    report: dict[str, Any] = {"conditions": [], "questions_total": 0, "rejected": 0, "contradictions": 0,
+                              "transcript": transcript}
     attempts = 0
     while attempts < max_conditions:
         attempts += 1
@@ -68,10 +79,12 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
             say("Teacher: No, there is no other way to win.")
             break
         say("Teacher: (drops chips) I am done.\n" + "\n".join(demo.to_text()))
+        transcript["demonstrations"].append({"board": demo.to_text(), "winner": YELLOW, "kind": "win"})
         started = time.process_time()
-        learner = ConditionLearner(demo, learned, budget, question_types)
+        learner = ConditionLearner(demo, learned, budget, question_types, tree=tree)
         while (q := learner.next_question()) is not None:
             ans = teacher.is_win(q.board, q.player)
+            transcript["questions"].append(transcript_entry(len(transcript["demonstrations"]) - 1, q, ans))
             say(f"Robot: Question {len(learner.history) + 1} [{'+'.join(q.kinds)}]: {q.change}. {q.text}\n"
                 f"       calls: {', '.join(q.calls)}\n" + "\n".join("       " + ln for ln in q.board.to_text())
                 + f"\nTeacher: {'yes' if ans else 'no'}")

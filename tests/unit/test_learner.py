@@ -17,6 +17,7 @@ from c4drake.experiments.agreement import agreement
 from c4drake.experiments.variants import random_pattern
 from c4drake.game.board import RED, YELLOW, Board
 from c4drake.game.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position
+from c4drake.game.operations import apply_operations
 from c4drake.game.rules import Condition, RuleSet, standard
 from c4drake.learn.composer import Composer
 from c4drake.learn.empties import EmptyCells
@@ -112,34 +113,6 @@ def test_fifty_random_patterns_are_learned_exactly() -> None:
 
 # -- the session interface -----------------------------------------------------------
 
-def _stacks(board: Board) -> list[list[int]]:
-    return [[int(board.grid[r, c]) for r in range(board.heights[c])] for c in range(board.columns)]
-
-
-def _apply_calls(demo: Board, calls: list[str]) -> Board:
-    """Replay the readable manipulation calls on the demonstration's column stacks."""
-    stacks = _stacks(demo)
-    for call in calls:
-        name, args = call.split("(")
-        a, b = (int(x) for x in args.rstrip(")").split(","))
-        if name == "translate":
-            moved = [[] for _ in stacks]
-            for c, st in enumerate(stacks):
-                if st:
-                    moved[c + b] = st
-            stacks = moved  # both colours are translated together by the learner
-        elif name == "remove_action":
-            assert stacks[a] and stacks[a][-1] == b, call
-            stacks[a].pop()
-        else:
-            stacks[a].append(b)
-    board = Board(demo.rows, demo.columns)
-    for c, st in enumerate(stacks):
-        for p in st:
-            board.drop(c, p)
-    return board
-
-
 def test_every_question_is_a_legal_board_built_from_the_demonstration() -> None:
     truth = RuleSet([standard().conditions[2]])
     demo = SimulatedTeacher(truth, seed=5).demonstrate(None)
@@ -150,8 +123,9 @@ def test_every_question_is_a_legal_board_built_from_the_demonstration() -> None:
         assert is_legal_position(q.board) and q.board.fits_alternating_play()
         assert branch_to_board(q.branch) == q.board
         assert q.text == f"Is this a win for {'yellow' if q.player == YELLOW else 'red'}?"
-        assert q.change.startswith("I ") and q.calls
-        assert _apply_calls(demo, q.calls) == q.board
+        assert q.change.startswith("I ") and q.operations and q.calls == [str(o) for o in q.operations]
+        replayed = apply_operations(board_to_branch(demo, pad=True), q.operations)  # what `tree apply` does
+        assert replayed == q.branch and branch_to_board(replayed) == q.board
         learner.answer(q, truth.is_win(q.board, q.player))
         seen += 1
     assert seen >= 4 and learner.unconfirmed() == []
@@ -325,32 +299,34 @@ def _random_request(rng: random.Random) -> tuple[dict, list]:
     return assign, clear
 
 
-def test_layouts_refused_from_counts_alone_are_really_impossible() -> None:
-    """``_cannot_lay_out`` only refuses layouts that ``_layout`` cannot build, and every layout
-    holds what ``sure_grid`` says all of them hold: the shortcuts change no question."""
-    composer = Composer(6, 7, None)
+def test_every_composed_board_is_the_image_of_its_operations() -> None:
+    """Random requests on random demonstrations: the board is the branch the operations make
+    from the demonstration's, it holds every requested cell and what ``sure_grid`` says every
+    layout holds, and it is a position alternating play reaches."""
     rng = random.Random(3)
-    refused = built = 0
-    for _ in range(300):
-        assign, clear = _random_request(rng)
-        key, clear_key = tuple(sorted(assign.items())), tuple(sorted(set(clear)))
-        sure = composer.sure_grid(assign, clear)
-        boards = [composer._layout(assign, clear, 0, -1, rng.randint(0, 2), random.Random(k), rng.random() < 0.5)
-                  for k in range(3)]
-        for support in (0, YELLOW, RED):
-            for pairs in range(4):
-                for lead in (False, True):
-                    board = composer._layout(assign, clear, 0, support, pairs, None, lead)
-                    if composer._cannot_lay_out(assign, key, clear, clear_key, support, pairs, lead):
-                        assert board is None, (assign, clear, support, pairs, lead)
-                        refused += 1
-                    boards.append(board)
-        for board in boards:
-            if board is not None:
-                built += 1
-                fixed = sure != 3
-                assert (board.grid[fixed] == sure[fixed]).all(), (assign, clear)
-    assert refused > 100 and built > 100
+    built = 0
+    for k in range(120):
+        demo = Board()
+        for _ in range(rng.randint(1, 8)):
+            demo.drop(rng.choice(demo.legal_moves()), rng.choice((YELLOW, RED)))
+        demo_branch = board_to_branch(demo, pad=True)
+        composer = Composer(demo, demo_branch, None)
+        for _ in range(4):
+            base, clear = _random_request(rng)
+            at = (rng.randint(-1, 1), rng.randint(-2, 2))
+            made = composer.compose(base, at, clear, variant=rng.randint(0, 1), tries=2)
+            if made is None:
+                continue
+            built += 1
+            assert branch_to_board(apply_operations(demo_branch, made.operations)) == made.board
+            assert made.branch == apply_operations(demo_branch, made.operations)
+            where = {(r + at[0], c + at[1]): v for (r, c), v in base.items()}
+            assert all(made.board[cell] == v for cell, v in where.items()), (base, at)
+            sure = composer.sure_grid(where, clear)
+            fixed = sure != 3
+            assert (made.board.grid[fixed] == sure[fixed]).all(), (base, at, clear)
+            assert is_legal_position(made.board) and made.board.fits_alternating_play()
+    assert built > 100
 
 
 def test_remembered_legality_agrees_with_building_the_branch() -> None:
