@@ -28,7 +28,7 @@ from concurrent.futures import ProcessPoolExecutor
 from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.game.match import opening, play_game, random_chooser
 from c4drake.game.rules import RuleSet, standard
-from c4drake.search.engine import Engine, _Position
+from c4drake.search.engine import Engine
 from c4drake.search.levels import parse_level
 from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant
 
@@ -111,9 +111,9 @@ def speed() -> None:
             board, player = found
             k += 1
             engine.clear()
-            pos = _Position(engine, board, player)
-            t = engine._start(60)
-            wdl = engine._solve_wdl(pos)
+            pos = engine.search.position(board, player)
+            t = engine.search.start(60)
+            wdl = engine.search.solve_wdl(pos)
             wdl_times.append(time.perf_counter() - t)
             engine.clear()
             a = engine.solve(board, player, 60)
@@ -124,7 +124,7 @@ def speed() -> None:
             times.append(a.seconds)
             rates.append(a.nodes / max(a.seconds, 1e-6))
             good = a.exact and consistent(rules, board, player, a.value, a.plies) and wdl is not None \
-                and wdl[0] == a.value
+                and wdl.value == a.value
             ok += good
             print(f"   {''.join(str(c) for _, c in board.history):24s} value {a.value:+d} in {a.plies:2d} plies,"
                   f" best {a.best_moves}, {a.nodes:9d} nodes, {a.seconds:6.3f} s (win/draw/loss only"

@@ -15,6 +15,7 @@ import itertools
 import multiprocessing
 import sys
 import time
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -25,6 +26,7 @@ from c4drake.game.rules import standard  # noqa: E402
 from c4drake.search.book import BOOK_PATH, LOST_DEPTH, H, OpeningBook, W, canonical, position  # noqa: E402
 from c4drake.search.classic_solver import ORDER, ClassicSolver  # noqa: E402
 from c4drake.search.engine import Engine  # noqa: E402
+from c4drake.search.results import Solved  # noqa: E402
 
 
 def _legal(moves: str) -> list[int]:
@@ -44,9 +46,9 @@ def targets(book: OpeningBook, plies: int) -> list[str]:
             seqs = []
             for s in layers[n - 2]:
                 entry = book.lookup_bits(*position(s))
-                if entry is None or entry[1] is None:
+                if entry is None or entry.column is None:
                     continue
-                t = s + str(entry[1])
+                t = s + str(entry.column)
                 if not ClassicSolver.won_by_last(*position(t)):
                     seqs += [t + str(c) for c in _legal(t)]
         seen: set[tuple[int, int]] = set()
@@ -60,45 +62,59 @@ def targets(book: OpeningBook, plies: int) -> list[str]:
     return [s for n in sorted(layers) for s in layers[n] if book.lookup_bits(*position(s)) is None]
 
 
-def derive(book: OpeningBook, seqs: list[str]) -> dict[str, tuple[int, int | None]]:
+def derive(book: OpeningBook, seqs: list[str]) -> dict[str, Solved]:
     """Entries for positions whose every child is in the book: a minimax step, no search.
 
     Solving the 121 positions after three chips is far cheaper than solving the 25
     after two, and gives the latter for free."""
-    out: dict[str, tuple[int, int | None]] = {}
+    out: dict[str, Solved] = {}
     for seq in seqs:
         values = []
         for c in (c for c in ORDER if c in _legal(seq)):
             entry = book.lookup_bits(*position(seq + str(c)))
             if entry is None:
                 break
-            values.append((-entry[0], c))
+            values.append(Solved(-entry.value, c))
         else:
-            value, column = max(values, key=lambda vc: vc[0])  # the first best, in centre-first order
-            out[seq] = (value, None if value < 0 else column)
+            best = max(values, key=lambda e: e.value)  # the first best, in centre-first order
+            out[seq] = _lost_unnamed(best)
     return out
 
 
-def _solve_group(seqs: list[str]) -> list[tuple[str, int, int | None, float]]:
+def _lost_unnamed(solved: Solved) -> Solved:
+    """A lost position's column is left for :func:`fill_lost` to name."""
+    return Solved(solved.value, None) if solved.value < 0 else solved
+
+
+@dataclass(frozen=True)
+class Solution:
+    """One position solved by a worker, and how long it took."""
+
+    moves: str
+    solved: Solved
+    seconds: float
+
+
+def _solve_group(seqs: list[str]) -> list[Solution]:
     solver = _worker_solver()
     out = []
     for seq in seqs:
         t = time.perf_counter()
-        value, column = solver.best(seq)
-        out.append((seq, value, None if value < 0 else column, time.perf_counter() - t))
+        solved = solver.best(seq)
+        out.append(Solution(seq, _lost_unnamed(solved), time.perf_counter() - t))
     return out
 
 
 def fill_lost(book: OpeningBook) -> OpeningBook:
     """Give each lost position the move of a depth-``LOST_DEPTH`` search (see c4drake.search.book)."""
-    missing = [m for m, (v, c) in book.entries.items() if c is None]
+    missing = [m for m, entry in book.entries.items() if entry.column is None]
     if not missing:
         return book
     engine = Engine(standard())
     entries = dict(book.entries)
     for moves in missing:
         board = Board.from_moves(moves)
-        entries[moves] = (entries[moves][0], engine.deepening_move(board, board.to_move(), LOST_DEPTH))
+        entries[moves] = Solved(entries[moves].value, engine.deepening_move(board, board.to_move(), LOST_DEPTH))
     return OpeningBook(entries)
 
 
@@ -130,9 +146,10 @@ def build(path: Path, plies: int, jobs: int, deadline: float | None) -> OpeningB
         print(f"{len(todo)} positions to solve in {len(groups)} groups", flush=True)
         with multiprocessing.Pool(jobs) as pool:
             for results in pool.imap_unordered(_solve_group, list(groups.values())):
-                for seq, value, column, secs in results:
-                    book.entries[seq] = (value, column)
-                    print(f"{seq:8s} value {value:+d} column {column} {secs:7.1f} s", flush=True)
+                for done in results:
+                    book.entries[done.moves] = done.solved
+                    print(f"{done.moves:8s} value {done.solved.value:+d} column {done.solved.column}"
+                          f" {done.seconds:7.1f} s", flush=True)
                 book = fill_lost(OpeningBook(book.entries))
                 book.save(path)
                 if deadline is not None and time.time() > deadline:

@@ -40,6 +40,7 @@ from pathlib import Path
 from c4drake.game.board import YELLOW, Board
 from c4drake.game.rules import bitboards
 from c4drake.search.classic_solver import ClassicSolver
+from c4drake.search.results import Solved
 
 BOOK_PATH = Path(__file__).parent / "data" / "opening_book.json"
 FORMAT = "c4drake.opening_book/1"
@@ -68,18 +69,18 @@ def canonical(moves: str) -> tuple[int, int]:
 
 
 class OpeningBook:
-    """Solved classic positions: ``(cur, mask) -> (value, column or None)``."""
+    """Solved classic positions, found by ``(cur, mask)`` bitboards and by their mirror images."""
 
-    def __init__(self, entries: dict[str, tuple[int, int | None]]) -> None:
-        """``entries``: move sequence -> (value for the side to move, a column keeping it;
-        when lost, the column a fixed-depth search picks; None until the builder fills it)."""
+    def __init__(self, entries: dict[str, Solved]) -> None:
+        """``entries``: move sequence -> its value for the side to move and a column keeping it
+        (when lost, the column a fixed-depth search picks; None until the builder fills it)."""
         self.entries = dict(entries)
-        self._table: dict[tuple[int, int], tuple[int, int | None]] = {}
-        for moves, (value, column) in self.entries.items():
+        self._table: dict[tuple[int, int], Solved] = {}
+        for moves, entry in self.entries.items():
             cur, mask = position(moves)
-            self._table[(cur, mask)] = (value, column)
-            flipped = None if column is None else W - 1 - column
-            self._table.setdefault((mirror(cur), mirror(mask)), (value, flipped))
+            self._table[(cur, mask)] = entry
+            flipped = None if entry.column is None else W - 1 - entry.column
+            self._table.setdefault((mirror(cur), mirror(mask)), Solved(entry.value, flipped))
 
     def __len__(self) -> int:
         return len(self.entries)
@@ -92,14 +93,14 @@ class OpeningBook:
         d = json.loads(path.read_text())
         if d.get("format") != FORMAT:
             raise ValueError(f"{path}: not an opening book (format {d.get('format')!r}, want {FORMAT!r})")
-        return cls({m: (int(v), None if c is None else int(c)) for m, (v, c) in d["entries"].items()})
+        return cls({m: Solved(int(v), None if c is None else int(c)) for m, (v, c) in d["entries"].items()})
 
     def save(self, path: str | Path = BOOK_PATH) -> None:
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         about = ("classic 7x6 four-in-a-line; moves are 0-based columns from the empty board; [value for the "
                  f"side to move, a column keeping it (when lost: a depth-{LOST_DEPTH} search's column)]")
-        lines = [f"  {json.dumps(m)}: {json.dumps(list(self.entries[m]))}"
+        lines = [f"  {json.dumps(m)}: {json.dumps([self.entries[m].value, self.entries[m].column])}"
                  for m in sorted(self.entries, key=lambda s: (len(s), s))]
         text = (f'{{"format": {json.dumps(FORMAT)},\n "about": {json.dumps(about)},\n "entries": {{\n'
                 + ",\n".join(lines) + "\n}}\n")  # one position a line, so a diff shows what a build added
@@ -107,11 +108,11 @@ class OpeningBook:
         tmp.write_text(text)
         tmp.replace(path)
 
-    def lookup_bits(self, cur: int, mask: int) -> tuple[int, int | None] | None:
+    def lookup_bits(self, cur: int, mask: int) -> Solved | None:
         return self._table.get((cur, mask))
 
-    def lookup(self, board: Board, player: int) -> tuple[int, int | None] | None:
-        """(value, column) for ``player`` to move on a classic ``board``, or None if not in the book."""
+    def lookup(self, board: Board, player: int) -> Solved | None:
+        """The value and column for ``player`` to move on a classic ``board``, or None if not in the book."""
         yellow, red = bitboards(board)
         cur = yellow if player == YELLOW else red
         return self.lookup_bits(cur, yellow | red)

@@ -8,7 +8,7 @@ This module trades it away: wins are found with the shift tricks of
 Pascal Pons' solver (github.com/PascalPons/connect4), moves are ordered by
 the threats they make, moves that hand the opponent a win are never tried,
 and the score bounds of Pons' weak solve prune the rest. It is used to build
-the opening book (:mod:`c4drake.opening_book`), by the engine at level
+the opening book (:mod:`c4drake.search.book`), by the engine at level
 ``perfect`` in the classic game (its win/draw/loss solve and the check of its
 move, to the move's deadline), and is cross-checked against the engine in
 the tests.
@@ -27,6 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from c4drake.search.kernel import jit, now, popcount
+from c4drake.search.results import Solved
 
 W, H = 7, 6
 CELLS = W * H
@@ -205,15 +206,15 @@ class ClassicSolver:
         self.cnt[1] = 0
         return self._null(c2, m2, n2, 0)  # is the opponent's score above a draw?
 
-    def best(self, moves: str, until: float = np.inf) -> tuple[int, int] | None:
+    def best(self, moves: str, until: float = np.inf) -> Solved | None:
         """:meth:`best_position` after 0-based column digits from the empty board."""
         cur, mask, n = self.position(moves)
         if self.won_by_last(cur, mask) or n >= CELLS:
             raise ValueError(f"{moves!r}: the game is over")
         return self.best_position(cur, mask, n, until)
 
-    def best_position(self, cur: int, mask: int, n: int, until: float = np.inf) -> tuple[int, int] | None:
-        """(value, a column that keeps it) for the side to move, or None if the
+    def best_position(self, cur: int, mask: int, n: int, until: float = np.inf) -> Solved | None:
+        """The value and a column that keeps it for the side to move, or None if the
         ``time.perf_counter()`` time ``until`` came first.
 
         The position's value comes first (its proof orders the moves by threat
@@ -227,11 +228,11 @@ class ClassicSolver:
         legal.sort(key=lambda c: -popcount(_winning_cells(cur | (mask + (1 << (c * (H + 1)))) & ~mask, mask)))
         value = self.wdl(cur, mask, n)
         if value is None or value < 0:
-            return None if value is None else (value, legal[0])
+            return None if value is None else Solved(value, legal[0])
         for c in legal:
             c2, m2, n2 = self.after(cur, mask, n, c)
             if self.won_by_last(c2, m2):
-                return value, c  # a win on the spot (the value is then a win)
+                return Solved(value, c)  # a win on the spot (the value is then a win)
             if n2 >= CELLS:
                 kept = value == 0
             elif _can_win_now(c2, m2):
@@ -242,5 +243,5 @@ class ClassicSolver:
                     return None
                 kept = not above
             if kept:
-                return value, c
+                return Solved(value, c)
         raise AssertionError(f"no column keeps the value {value}")  # the proofs disagree

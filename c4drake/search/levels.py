@@ -1,14 +1,84 @@
-"""The robot's playing levels, by name: what a person, a flag or a bench may ask for.
+"""The robot's playing levels: their names, and the plan each one searches by.
 
 One list and one parser, so the dialogue, the command line, the experiments
-and the engine agree on what a level is (what each level *does* is the
-engine's, see :mod:`c4drake.search.engine`).
+and the engine agree on what a level is; and one table of plans, which the
+engine (:mod:`c4drake.search.engine`) carries out:
+
+* ``"paper"`` -- what Ayub & Wagner's robot did: minimax to depth 2 (its own
+  move and the person's reply), leaves scored by the heuristic below, wins and
+  losses inside those two plies seen exactly. No transposition table, no
+  extra look-ahead; equal moves are broken by ``rng`` (centre first without).
+  The paper names no evaluation function; this one is ours.
+* ``1`` .. ``5`` -- gentle to strong: fixed depths 1, 2, 4 and 8, with random
+  noise on the move values (and, at 1 and 2, an occasional random move) so a
+  child is not beaten the same way twice; 5 is perfect's search with less of
+  the limit for the win/draw/loss solve (40% rather than 50%) and for the
+  check that its move does not lose (30% rather than 60% of the rest).
+* ``"perfect"`` -- in the classic game's opening, the move of a solved book
+  (:mod:`c4drake.search.book`: every position after two and three chips,
+  then the book's own lines), because there one proof takes minutes; later
+  in the classic game the solve and the check below are the classic
+  solver's (:mod:`c4drake.search.classic_solver`, several times faster). Else
+  a win/draw/loss solve on half the limit (a proven win or
+  draw is kept, and the rest of the limit finds the fastest win); in a lost
+  position the deepest iterative-deepening search in the limit picks the move.
+  Where the solve does not finish (and from the start with more than
+  ``SOLVE_EMPTY`` empty cells) it deepens on 40% of what is left, then
+  spends the rest trying to prove that the move found loses; a refuted move
+  is dropped and the search repeats over the others.
+
+The heuristic counts, for each side, the placements still open (no cell
+spoiled by the wrong chip), weighted by how few cells each one still misses;
+a placement one chip short is a threat on its cell, worth most on the rows
+that alternating play leaves its owner (the zugzwang that decides filled-up
+boards), less above an opponent's threat, and a win next ply for the side to
+move where it can be played now. ``paper`` leaves threats out (``PAPER_WEIGHTS``).
 """
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 Level = str | int
 LEVELS: tuple[Level, ...] = ("paper", 1, 2, 3, 4, 5, "perfect")
 LEVEL_NAMES: tuple[str, ...] = tuple(str(level) for level in LEVELS)
+
+# evaluation weights (kernel.Tables.weight): an open placement missing 1-4 cells, then a
+# threat cell on / off its owner's row parity, above an opponent's threat, playable now.
+# Chosen by depth-8 matches against `paper`, 600 games each, losses of 600: plain counts
+# (200, 20, 2) 103; parity 600/150 41; 400/100 with threats above the opponent's at 100: 31;
+# and the playable-threat bonus 1000: 22 (500: 27, 3000: 27)
+WEIGHTS = (0, 200, 20, 2, 0, 400, 100, 100, 1000)
+# the `paper` level's evaluation stays the plain count of open placements, so
+# improving the robot's own evaluation never makes the baseline it is measured against stronger
+PAPER_WEIGHTS = (0, 200, 20, 2, 0, 0, 0, 0, 0)
+
+
+@dataclass(frozen=True)
+class FixedDepth:
+    """A level that values every move by a search to one depth, then may blur its pick."""
+
+    depth: int
+    sigma: float = 0.0  # noise on the move values, in heuristic units
+    p_random: float = 0.0  # chance of a random move (never one into a loss it sees, past depth 1)
+    # the paper's robot: PAPER_WEIGHTS, no transposition table, ties broken at random only with a seed
+    paper: bool = False
+
+
+@dataclass(frozen=True)
+class Strong:
+    """A level that solves what it can in its time limit and checks the move it plays."""
+
+    solve_share: float  # of the limit, for the root win/draw/loss solve
+    deepen_share: float  # of what is left, for the deepening before the move it found is checked
+    classic: bool  # in the classic game: the opening book's move, and the classic solver's proofs
+
+
+FIXED_DEPTH: dict[Level, FixedDepth] = {
+    "paper": FixedDepth(2, paper=True), 1: FixedDepth(1, 80.0, 0.30), 2: FixedDepth(2, 30.0, 0.10),
+    3: FixedDepth(4, 4.0), 4: FixedDepth(8)}
+STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7, classic=False), "perfect": Strong(0.5, 0.4, classic=True)}
+SOLVE_EMPTY = 34  # the root solve is tried with at most this many empty cells: with more it rarely finishes
+REDEEPEN_SHARE = 0.4  # after a refuted move, the share of the time left for deepening over the moves left
 
 
 class UnknownLevel(ValueError):

@@ -10,9 +10,10 @@ from c4drake import cli
 from c4drake.experiments.standard import run_standard
 from c4drake.game.board import RED, YELLOW, Board, BoardError
 from c4drake.game.rules import bitboards, play_outcome, standard
-from c4drake.search.engine import EXACT_DEPTH, Engine, EngineError, _Position
-from c4drake.search.levels import LEVELS
+from c4drake.search.engine import Engine
+from c4drake.search.levels import FIXED_DEPTH, LEVELS, STRONG
 from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant
+from c4drake.search.searcher import EngineError
 
 
 @pytest.fixture(scope="module")
@@ -26,6 +27,10 @@ def unbooked() -> Engine:
     eng = Engine(standard())
     eng.book = None
     return eng
+
+
+def test_every_level_has_one_plan():
+    assert set(FIXED_DEPTH) | set(STRONG) == set(LEVELS) and not set(FIXED_DEPTH) & set(STRONG)
 
 
 @pytest.mark.parametrize("name", VARIANTS)
@@ -85,11 +90,11 @@ def test_a_random_move_where_every_move_loses_is_still_one_that_loses_last():
 
 def _refuted(engine: Engine, board: Board, player: int, column: int) -> bool:
     """Is ``column`` proven to lose (a null-window search below a draw)?"""
-    pos = _Position(engine, board, player)
+    pos = engine.search.position(board, player)
     engine.clear()
-    engine._start(60.0)
-    lost = engine._move_value(pos, column, EXACT_DEPTH, -1, 0) <= -1
-    assert not engine._aborted()
+    engine.search.start(60.0)
+    lost = engine.search.loses(pos, column)
+    assert lost is not None  # not out of time
     return lost
 
 
@@ -218,25 +223,27 @@ def test_threat_counts_by_the_row_parity_alternating_play_leaves_its_owner(row, 
     """Yellow (first to move) keeps the odd rows counted from 1; red the even ones."""
     weights = (0, 0, 0, 0, 0, 400, 100, 7, 0)  # threat terms only
     eng = Engine(standard(), weights=weights)
+    evaluate, T = eng.compiled.kernel.evaluate, eng.compiled.tables
     three = _chips(6, [(row, 0), (row, 1), (row, 2)])  # threat at (row, 3), not playable
     yellow_value = 400 if good else 100
-    assert int(eng.k.evaluate(eng.T, three, 0, 0)) == yellow_value  # yellow's chips, yellow to move
-    assert int(eng.k.evaluate(eng.T, 0, three, 1)) == -yellow_value  # the same, red to move
+    assert int(evaluate(T, three, 0, 0)) == yellow_value  # yellow's chips, yellow to move
+    assert int(evaluate(T, 0, three, 1)) == -yellow_value  # the same, red to move
     # red's own parity is the other one
-    assert int(eng.k.evaluate(eng.T, three, 0, 1)) == (100 if good else 400)
+    assert int(evaluate(T, three, 0, 1)) == (100 if good else 400)
 
 
 def test_threat_above_an_opponent_threat_and_a_playable_threat():
     weights = (0, 0, 0, 0, 0, 400, 100, 7, 1000)
     eng = Engine(standard(), weights=weights)
+    evaluate, T = eng.compiled.kernel.evaluate, eng.compiled.tables
     yellow = _chips(6, [(2, 0), (2, 1), (2, 2)])  # threat at (2, 3)
     red = _chips(6, [(1, 4), (1, 5), (1, 6)])  # threat at (1, 3), right below yellow's
     # yellow's threat sits above red's: worth the "dead" weight; red's on its own parity
-    assert int(eng.k.evaluate(eng.T, yellow, red, 0)) == 7 - 400
+    assert int(evaluate(T, yellow, red, 0)) == 7 - 400
     low = _chips(6, [(0, 0), (0, 1), (0, 2)])  # threat at (0, 3): yellow can play it now
-    assert int(eng.k.evaluate(eng.T, low, 0, 0)) == 400 + 1000
-    assert int(eng.k.evaluate(eng.T, low, 0, 1)) == 100 + 1000  # red's, off its parity
-    assert int(eng.k.evaluate(eng.T, 0, low, 1)) == -400  # only the side to move wins next ply
+    assert int(evaluate(T, low, 0, 0)) == 400 + 1000
+    assert int(evaluate(T, low, 0, 1)) == 100 + 1000  # red's, off its parity
+    assert int(evaluate(T, 0, low, 1)) == -400  # only the side to move wins next ply
 
 
 def test_paper_level_evaluation_is_the_plain_count_of_open_placements():
@@ -257,4 +264,4 @@ def test_paper_level_evaluation_is_the_plain_count_of_open_placements():
                 if pl.own & z:
                     continue
                 expect += (1 if q == 0 else -1) * weights[max(1, bin(pl.own & ~a).count("1"))]
-        assert int(eng.k.evaluate(eng.T_paper, y, r, 0)) == expect
+        assert int(eng.compiled.kernel.evaluate(eng.paper_tables, y, r, 0)) == expect

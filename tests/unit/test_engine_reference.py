@@ -10,8 +10,10 @@ from __future__ import annotations
 import pytest
 
 from c4drake.game.board import YELLOW, Board, other
+from c4drake.game.rules import bitboards
 from c4drake.search.engine import Engine
 from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant
+from c4drake.search.searcher import SCALE
 
 CASES = [(name, 5, 4, 8, 7) for name in VARIANTS] + [
     ("standard", 6, 5, 6, 14), ("capped", 6, 5, 5, 14), ("corners", 4, 5, 6, 6), ("gap", 6, 5, 5, 14),
@@ -32,7 +34,7 @@ def test_exact_values_match_reference(name, rows, columns, count, played):
 def test_pure_kernel_agrees_with_compiled_kernel():
     rules = variant("capped", 5, 4)
     fast, slow = Engine(rules), Engine(rules, pure=True)
-    assert slow.pure
+    assert slow.compiled.pure
     for board, player in random_positions(rules, 5, 8, 3):
         a, b = fast.solve(board, player, 60), slow.solve(board, player, 60)
         assert (a.value, a.plies, a.best_moves) == (b.value, b.plies, b.best_moves)
@@ -41,7 +43,7 @@ def test_pure_kernel_agrees_with_compiled_kernel():
 def test_boards_too_big_for_one_word_use_the_pure_kernel():
     rules = variant("standard", 8, 8)  # 8 * 9 = 72 bits
     engine = Engine(rules)
-    assert engine.pure
+    assert engine.compiled.pure
     board, player = random_positions(rules, 1, 54, 5)[0]
     analysis = engine.solve(board, player, 60)
     assert (analysis.value, analysis.plies, analysis.best_moves) == reference_solve(rules, board, player)
@@ -50,9 +52,7 @@ def test_boards_too_big_for_one_word_use_the_pure_kernel():
 
 def _plain_depth2(engine: Engine, board: Board, player: int) -> dict[int, int]:
     """Depth-2 minimax with the engine's leaf heuristic and nothing else: the paper's robot."""
-    rules, k, T = engine.rules, engine.k, engine.T_paper
-    from c4drake.game.rules import bitboards
-    from c4drake.search.engine import SCALE
+    rules, k, T = engine.rules, engine.compiled.kernel, engine.paper_tables
 
     cells = rules.rows * rules.columns
 

@@ -10,9 +10,11 @@ import pytest
 from c4drake.game.board import RED, YELLOW, Board, BoardError
 from c4drake.game.rules import STANDARD, RuleSet, bitboards, play_outcome, standard
 from c4drake.search.book import BOOK_PATH, OpeningBook, canonical, default_book, mirror, position
+from c4drake.search.classic import is_classic
 from c4drake.search.classic_solver import ClassicSolver
-from c4drake.search.engine import Engine, is_classic
+from c4drake.search.engine import Engine
 from c4drake.search.reference import random_positions, variant
+from c4drake.search.results import Solved
 from tools.build_opening_book import targets
 
 
@@ -44,7 +46,8 @@ def test_solver_agrees_with_the_engine_on_mid_game_positions(solver):
         board = Board.from_moves(seq)
         truth = eng.solve(board, board.to_move(), time_limit=60.0)
         assert truth.exact
-        value, column = solver.best(seq)
+        solved = solver.best(seq)
+        value, column = solved.value, solved.column
         assert value == truth.value, seq
         if value >= 0:  # the column it names keeps the value (the engine lists only the fastest wins)
             child = board.copy()
@@ -58,7 +61,7 @@ def test_solver_agrees_with_the_engine_on_mid_game_positions(solver):
 
 
 def test_solver_sees_wins_and_full_columns(solver):
-    assert solver.best("010101") == (1, 0)  # yellow's column of three
+    assert solver.best("010101") == Solved(1, 0)  # yellow's column of three
     with pytest.raises(ValueError, match="full"):
         solver.position("0000000")
     with pytest.raises(ValueError, match="over"):
@@ -102,7 +105,8 @@ def test_classic_rules_are_recognised_by_meaning():
 def test_the_shipped_book_covers_the_first_two_robot_moves_and_its_own_lines():
     book = OpeningBook.load(BOOK_PATH)
     assert targets(book, 6) == []  # every position after two and three chips, the book's lines to six
-    for moves, (value, column) in book.entries.items():
+    for moves, entry in book.entries.items():
+        value, column = entry.value, entry.column
         board, outcome = play_outcome(standard(), [int(c) for c in moves])
         assert outcome is None and sum(board.heights) == len(moves)
         assert value in (-1, 0, 1)
@@ -114,12 +118,13 @@ def test_the_book_agrees_with_the_positions_below_it():
     and the book's column must be a child that gives that value."""
     book = default_book()
     checked = 0
-    for moves, (value, column) in book.entries.items():
+    for moves, entry in book.entries.items():
+        value, column = entry.value, entry.column
         children = {c: book.lookup_bits(*position(moves + str(c))) for c in range(7) if moves.count(str(c)) < 6}
         if any(e is None for e in children.values()):
             continue
-        assert value == max(-e[0] for e in children.values()), moves
-        assert value < 0 or -children[column][0] == value, moves
+        assert value == max(-e.value for e in children.values()), moves
+        assert value < 0 or -children[column].value == value, moves
         checked += 1
     assert checked >= 25  # at least every position after two chips
 
@@ -128,9 +133,9 @@ def test_the_book_knows_the_two_openings_perfect_lost():
     """Both were proven by the engine's own win/draw/loss solve (112 s and 142 s):
     after 533 red draws only with 3; after 6113 yellow draws only with 4."""
     book = default_book()
-    assert book.lookup(Board.from_moves("533"), RED) == (0, 3)
-    assert book.lookup(Board.from_moves("6113"), YELLOW) == (0, 4)
-    assert book.lookup(Board.from_moves("133"), RED) == (0, 3)  # the mirror image of 533
+    assert book.lookup(Board.from_moves("533"), RED) == Solved(0, 3)
+    assert book.lookup(Board.from_moves("6113"), YELLOW) == Solved(0, 4)
+    assert book.lookup(Board.from_moves("133"), RED) == Solved(0, 3)  # the mirror image of 533
 
 
 def test_perfect_plays_from_the_book_and_only_for_the_classic_game():
@@ -145,12 +150,12 @@ def test_perfect_plays_from_the_book_and_only_for_the_classic_game():
 
 
 def test_book_round_trip_and_format_check(tmp_path):
-    book = OpeningBook({"33": (1, 3), "00": (-1, 2)})
+    book = OpeningBook({"33": Solved(1, 3), "00": Solved(-1, 2)})
     path = tmp_path / "book.json"
     book.save(path)
     again = OpeningBook.load(path)
     assert again.entries == book.entries
-    assert again.lookup(Board.from_moves("66"), YELLOW) == (-1, 4)  # mirror of 00
+    assert again.lookup(Board.from_moves("66"), YELLOW) == Solved(-1, 4)  # mirror of 00
     path.write_text(json.dumps({"format": "other/1", "entries": {}}))
     with pytest.raises(ValueError, match="not an opening book"):
         OpeningBook.load(path)
