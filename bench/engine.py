@@ -24,12 +24,13 @@ import statistics
 import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
 
 from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.game.match import opening, play_game, random_chooser
 from c4drake.game.rules import RuleSet, standard
 from c4drake.search.engine import Engine
-from c4drake.search.levels import parse_level
+from c4drake.search.levels import Level, parse_level
 from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant
 
 
@@ -154,11 +155,33 @@ def time_limits() -> None:
                   f" mean {statistics.mean(ratios):.3f}")
 
 
-def play_match(args: tuple[str | int, str, int, int, float, int]
-               ) -> tuple[int, int, int, float, float, int, list[str]]:
-    """Games of ``level`` against ``opponent`` ('paper' or 'random'): (wins, losses, draws,
-    mean seconds per move, max wall/limit, moves, the lost games as "colour: moves")."""
-    level, opponent, games, seed, limit, first = args
+@dataclass(frozen=True)
+class MatchJob:
+    """``games`` games of ``level`` against ``opponent`` ('paper' or 'random'), the robot
+    yellow in the first when ``first`` is even, then alternating."""
+
+    level: Level
+    opponent: str
+    games: int
+    seed: int
+    limit: float  # seconds per robot move
+    first: int
+
+
+@dataclass(frozen=True)
+class MatchResult:
+    wins: int
+    losses: int
+    draws: int
+    mean_seconds: float  # per robot move
+    worst: float  # the largest wall time / limit of a robot move
+    moves: int  # robot moves played
+    lost: list[str]  # the lost games as "colour: moves"
+
+
+def play_match(job: MatchJob) -> MatchResult:
+    """Play one job's games (in a worker process)."""
+    level, opponent, games, seed, limit, first = job.level, job.opponent, job.games, job.seed, job.limit, job.first
     rules = standard()
     engine = Engine(rules)
     rng = random.Random(seed)
@@ -189,40 +212,40 @@ def play_match(args: tuple[str | int, str, int, int, float, int]
         else:
             l_ += 1
             lost.append(f"{'yellow' if robot == YELLOW else 'red'}: {played.moves}")
-    return w, l_, d, statistics.mean(secs) if secs else 0.0, worst, len(secs), lost
+    return MatchResult(w, l_, d, statistics.mean(secs) if secs else 0.0, worst, len(secs), lost)
 
 
-def match(levels: list[str | int], opponents: list[str], games: int, limit: float, random_limit: float,
+def match(levels: list[Level], opponents: list[str], games: int, limit: float, random_limit: float,
           workers: int, seed: int = 0) -> None:
     print(f"== match: {games} games per cell, alternating colours, two random opening moves; levels 5 and"
           f" perfect get {limit:g} s per move against paper, {random_limit:g} s against random")
-    jobs = []
+    jobs: list[MatchJob] = []
     for level in levels:
         for opp in opponents:
             lim = (limit if opp == "paper" else random_limit) if level in (5, "perfect") else 2.0
             per = -(-games // workers)
             for first in range(0, games, per):
-                jobs.append(((level, opp), (level, opp, min(per, games - first), 7919 * len(jobs) + 1 + 104729 * seed,
-                                                  lim, first)))
-    results: dict[tuple, list] = {}
+                jobs.append(MatchJob(level, opp, min(per, games - first), 7919 * len(jobs) + 1 + 104729 * seed,
+                                     lim, first))
+    results: dict[tuple[Level, str], list[MatchResult]] = {}
     t0 = time.perf_counter()
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        for key, res in zip([k for k, _ in jobs], pool.map(play_match, [a for _, a in jobs])):
-            results.setdefault(key, []).append(res)
+        for job, res in zip(jobs, pool.map(play_match, jobs)):
+            results.setdefault((job.level, job.opponent), []).append(res)
     print(f"  {'level':8s}" + "".join(f"{'vs ' + o:>24s}" for o in opponents) + "   s/move  worst wall/limit")
     for level in levels:
         row, spm, worst = f"  {str(level):8s}", [], 0.0
         for opp in opponents:
             rs = results[(level, opp)]
-            w, l_, d = (sum(r[i] for r in rs) for i in range(3))
+            w, l_, d = sum(r.wins for r in rs), sum(r.losses for r in rs), sum(r.draws for r in rs)
             row += f"{f'W {w:3d} L {l_:3d} D {d:3d}':>24s}"
-            moves = sum(r[5] for r in rs)
-            spm.append(sum(r[3] * r[5] for r in rs) / max(moves, 1))
-            worst = max([worst] + [r[4] for r in rs])
+            moves = sum(r.moves for r in rs)
+            spm.append(sum(r.mean_seconds * r.moves for r in rs) / max(moves, 1))
+            worst = max([worst] + [r.worst for r in rs])
         print(row + f"   {max(spm):6.3f}  {worst:.3f}")
     for level in (x for x in levels if x in (5, "perfect")):  # the levels meant never to lose
         for opp in opponents:
-            for game in (g for r in results[(level, opp)] for g in r[6]):
+            for game in (g for r in results[(level, opp)] for g in r.lost):
                 print(f"  lost: {level} vs {opp} as {game}")
     print(f"  ({time.perf_counter() - t0:.0f} s wall)")
 
