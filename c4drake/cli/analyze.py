@@ -13,7 +13,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("analyze", help="game value, plies to the end and best moves of a position",
                        description="Solve the position reached by a move sequence from the empty board.")
     p.add_argument("--moves", required=True, metavar="SEQ",
-                   help="0-based column digits from the empty board, players alternating from yellow ('' = empty board)")
+                   help="0-based column digits from the empty board, players alternating from yellow"
+                        " ('' = empty board)")
     p.add_argument("--rules", metavar="FILE", help="rules file (default: the standard game)")
     p.add_argument("--time", type=float, default=10.0, metavar="SECONDS", help="time limit (default 10)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
