@@ -25,13 +25,16 @@ import sys
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from pathlib import Path
 
-from c4drake.game.board import RED, YELLOW, Board, other
-from c4drake.game.match import opening, play_game, random_chooser
-from c4drake.game.rules import RuleSet, standard
-from c4drake.search.engine import Engine
-from c4drake.search.levels import Level, parse_level
-from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not an installed one
+
+from c4drake.game.board import RED, YELLOW, Board, other  # noqa: E402
+from c4drake.game.match import opening, play_game, random_chooser  # noqa: E402
+from c4drake.game.rules import RuleSet, standard  # noqa: E402
+from c4drake.search.engine import Engine  # noqa: E402
+from c4drake.search.levels import Level, parse_level  # noqa: E402
+from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant  # noqa: E402
 
 
 def verify() -> None:
