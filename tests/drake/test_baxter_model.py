@@ -14,7 +14,8 @@ from pydrake.math import RigidTransform, RollPitchYaw
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
 from pydrake.systems.framework import DiagramBuilder
 
-from planning.model import HEAD_PAN, LEFT_ARM, LEFT_PARKED, MODELS_DIR, RIGHT_ARM, RIGHT_UNTUCKED, add_baxter
+from c4drake.sim.scenario import models_dir
+from planning.model import HEAD_PAN, LEFT_ARM, LEFT_PARKED, RIGHT_ARM, RIGHT_UNTUCKED, add_baxter
 
 HALF_PI = 1.57079632679   # as the description writes it
 # baxter_description 1.2.0, urdf/baxter_base/baxter_base.urdf.xacro: joint, parent -> child,
@@ -116,7 +117,7 @@ def test_every_visual_mesh_exists_loads_and_has_its_colours(baxter):
         colours += [tuple(map(float, c.split())) for c in re.findall(r"^Kd (.+)$", mtl.read_text(), re.MULTILINE)]
     assert any(r > 0.45 and g < 0.05 and b < 0.05 for r, g, b in colours)       # Baxter red
     assert any(max(c) < 0.05 for c in colours)                                  # and near-black
-    total = sum(f.stat().st_size for f in (MODELS_DIR / "baxter" / "meshes").rglob("*") if f.is_file())
+    total = sum(f.stat().st_size for f in (models_dir() / "baxter" / "meshes").rglob("*") if f.is_file())
     assert total < MESH_BUDGET_BYTES
 
 
