@@ -12,14 +12,18 @@ from __future__ import annotations
 
 import argparse
 import statistics
+import sys
 import time
+from pathlib import Path
 
-from c4drake.game.board import NAME, YELLOW
-from c4drake.game.match import scripted_chooser, win_or_block
-from c4drake.game.rules import standard
-from c4drake.game_runner import play_game
-from c4drake.robot import Robot
-from c4drake.search.engine import engine_chooser
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not an installed one
+
+from c4drake.game.board import NAME, YELLOW  # noqa: E402
+from c4drake.game.match import scripted_chooser, win_or_block  # noqa: E402
+from c4drake.game.rules import standard  # noqa: E402
+from c4drake.game_runner import play_game  # noqa: E402
+from c4drake.robot import Robot  # noqa: E402
+from c4drake.search.engine import engine_chooser  # noqa: E402
 
 
 def main() -> None:

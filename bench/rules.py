@@ -6,10 +6,14 @@ from __future__ import annotations
 
 import argparse
 import random
+import sys
 import time
+from pathlib import Path
 
-from c4drake.game.board import RED, YELLOW, Board, other
-from c4drake.game.rules import bit, bitboards, standard
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not an installed one
+
+from c4drake.game.board import RED, YELLOW, Board, other  # noqa: E402
+from c4drake.game.rules import bit, bitboards, standard  # noqa: E402
 
 
 def random_positions(n: int, rng: random.Random) -> list[Board]:

@@ -14,15 +14,19 @@ import argparse
 import math
 import random
 import statistics
+import sys
 import time
+from pathlib import Path
 
-import numpy as np
-from pydrake.math import RigidTransform, RotationMatrix
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not an installed one
 
-from c4drake.game.board import RED, YELLOW, Board
-from c4drake.perceive.render import LIGHTING, Renderer, add_noise, jitter_pose
-from c4drake.perceive.vision import read_board
-from c4drake.sim.station import build_station
+import numpy as np  # noqa: E402
+from pydrake.math import RigidTransform, RotationMatrix  # noqa: E402
+
+from c4drake.game.board import RED, YELLOW, Board  # noqa: E402
+from c4drake.perceive.render import LIGHTING, Renderer, add_noise, jitter_pose  # noqa: E402
+from c4drake.perceive.vision import read_board  # noqa: E402
+from c4drake.sim.station import build_station  # noqa: E402
 
 
 def legal_board(rng: random.Random) -> Board:

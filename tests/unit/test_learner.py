@@ -17,12 +17,12 @@ from c4drake.experiments.agreement import agreement
 from c4drake.experiments.variants import random_pattern
 from c4drake.game.board import RED, YELLOW, Board
 from c4drake.game.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position
-from c4drake.game.operations import apply_operations
+from c4drake.game.operations import apply_operations, parse_operations
 from c4drake.game.rules import Condition, RuleSet, standard
 from c4drake.learn.composer import Composer
 from c4drake.learn.empties import EmptyCells
 from c4drake.learn.learner import ConditionLearner
-from c4drake.learn.questions import ALL, Question
+from c4drake.learn.questions import ALL, TRANSCRIPT_TYPES, Question
 from c4drake.learn.session import learn_condition, teach
 from c4drake.learn.teacher import SimulatedTeacher, same_meaning
 
@@ -41,8 +41,24 @@ VARIANTS = {
 }
 
 
+def replay_transcript(transcript: dict) -> set[str]:
+    """Every question's operations, applied to its demonstration's branch as `c4drake tree apply`
+    does, give exactly its board; returns the kinds of operation used."""
+    kinds = set()
+    for q in transcript["questions"]:
+        demo = Board.from_text(transcript["demonstrations"][q["demonstration"]]["board"])
+        ops = parse_operations(q["operations"])
+        assert branch_to_board(apply_operations(board_to_branch(demo, pad=True), ops)).to_text() == q["board"], q
+        assert q["asks"] == "win" and q["type"] in TRANSCRIPT_TYPES.values() and isinstance(q["answer"], bool)
+        kinds |= {o.kind for o in ops}
+    return kinds
+
+
 def _learn(truth: RuleSet, seed: int = 0, **kw) -> tuple[RuleSet, dict]:
-    return teach(SimulatedTeacher(truth, seed=seed), **kw)
+    """A teaching session; every question in its transcript replays to its board."""
+    learned, report = teach(SimulatedTeacher(truth, seed=seed), **kw)
+    replay_transcript(report["transcript"])
+    return learned, report
 
 
 @pytest.fixture(scope="module")
@@ -212,6 +228,24 @@ def test_noisy_teacher_is_caught_and_the_rule_still_recovered() -> None:
         flipped += teacher.flipped
         recovered += agreement(truth, learned, boards=1500, games=20, seed=seed).ok
     assert flipped > 0 and recovered >= 5
+
+
+def test_the_transcript_replays_with_the_tree_apply_command_and_uses_every_operation(tmp_path) -> None:
+    kinds = set()
+    for truth in (standard(), VARIANTS["needs red chips"], VARIANTS["only where shown"]):
+        kinds |= replay_transcript(_learn(truth)[1]["transcript"])
+    assert kinds == {"translate", "add_action", "remove_action"}
+    learned, report = _learn(RuleSet([standard().conditions[2]]), seed=1)
+    transcript = report["transcript"]
+    demo = tmp_path / "demo.json"
+    demo.write_text(json.dumps(transcript["demonstrations"][0]["board"]))
+    for i, q in enumerate(transcript["questions"][:4]):
+        ops = tmp_path / f"q{i}.json"
+        ops.write_text(json.dumps(q))
+        out = subprocess.run([sys.executable, "-m", "c4drake", "tree", "apply", "--board", str(demo), "--ops",
+                              str(ops), "--json"], capture_output=True, text=True)
+        assert out.returncode == 0, out.stderr
+        assert json.loads(out.stdout.splitlines()[-1])["board"] == q["board"]
 
 
 def test_teach_command_writes_rules_and_report(tmp_path) -> None:
