@@ -9,13 +9,12 @@ from __future__ import annotations
 import re
 import subprocess
 import sys
-from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
 import pytest
+from fake_body import FakeBody, MoveReport
 
-from c4drake.game.board import RED, YELLOW, Board, BoardError
+from c4drake.game.board import YELLOW, Board
 from c4drake.game.rules import RuleSet, standard
 from c4drake.learn.teacher import SimulatedTeacher, same_meaning
 from dialogue.body import Body
@@ -28,71 +27,6 @@ from dialogue.progress import progress_path
 COLUMN_TRUTH = RuleSet([standard().conditions[1]])  # four in a column, both colours
 DEMO = Board.from_text(["......."] * 2 + ["...Y..."] * 4)
 CTRL_C, EOF = "<Ctrl-C>", "<EOF>"
-
-
-@dataclass
-class Sight:
-    board: Board | None
-    confident: bool = True
-    reason: str = ""
-
-
-@dataclass
-class MoveReport:
-    ok: bool
-    landed_column: int | None
-    seen_board: Board | None
-    message: str = ""
-
-
-class FakeBody:
-    """The robot's body on a board in memory; ``misread`` / ``arm_fails`` / ``bounce`` / ``miss``
-    count faults still to come (a wrong camera read, a failed arm move, a chip that bounces
-    one column right, a chip that misses the board)."""
-
-    meshcat_url: str | None = None
-
-    def __init__(self, misread: int = 0, arm_fails: int = 0, bounce: int = 0, miss: int = 0) -> None:
-        self.board = Board()
-        self.misread, self.arm_fails, self.bounce, self.miss = misread, arm_fails, bounce, miss
-        self.looks = 0
-
-    def person_drop(self, column: int, colour: int) -> tuple[int, int] | None:
-        if not self.board.can_drop(column):
-            raise BoardError(f"column {column} is full or not on the board")
-        if self.miss:
-            self.miss -= 1
-            return None
-        if self.bounce and self.board.can_drop(column + 1):
-            self.bounce -= 1
-            column += 1
-        return self.board.drop(column, colour), column
-
-    def robot_move(self, column: int, colour: int) -> MoveReport:
-        if self.arm_fails:
-            self.arm_fails -= 1
-            return MoveReport(False, None, None, "the chip slipped off the gripper")
-        self.board.drop(column, colour)
-        return MoveReport(True, column, self.board.copy())
-
-    def look(self) -> Sight:
-        self.looks += 1
-        if self.misread:
-            self.misread -= 1
-            wrong = self.board.copy()
-            wrong.drop(0, RED)
-            return Sight(wrong)
-        return Sight(self.board.copy())
-
-    def clear_board(self) -> None:
-        self.board = Board(self.board.rows, self.board.columns)
-
-    def person_picture(self, board: Board | None = None) -> np.ndarray:
-        shown = self.board if board is None else board
-        colours = {0: (20, 40, 160), YELLOW: (250, 220, 0), RED: (220, 20, 20)}
-        image = np.array([[colours[shown[r, c]] for c in range(shown.columns)] for r in reversed(range(shown.rows))],
-                         np.uint8)
-        return np.kron(image, np.ones((4, 4, 1), np.uint8))
 
 
 def settings_in(tmp_path: Path, pictures: bool = True, budget: int = 15) -> Settings:
@@ -390,7 +324,7 @@ def test_the_dialogue_needs_no_drake(tmp_path: Path) -> None:
     """A whole teach-and-play dialogue on this fake body loads no Drake (in a fresh process: the
     Drake half of the suite, when it runs alongside, has loaded it into this one)."""
     here = Path(__file__).resolve().parent
-    code = (f"import sys; sys.path.insert(1, {str(here)!r})\n"
+    code = (f"import sys; sys.path[1:1] = [{str(here)!r}, {str(here.parent)!r}]\n"
             "from pathlib import Path; import test_dialogue_phases as t\n"
             f"t.dialogue_at(t.Phase.AGAIN, Path({str(tmp_path)!r}))\n"
             "assert 'pydrake' not in sys.modules, 'the dialogue imported pydrake'")
