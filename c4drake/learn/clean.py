@@ -1,6 +1,6 @@
 """Clean combined questions: several doubts tested on one board, as the paper asks them.
 
-A clean board shows the pattern (maybe moved, maybe without the red chips
+A clean board shows the pattern (maybe moved, maybe without the opponent's chips
 still in doubt) with some empty cells beside it filled, and no remaining
 hypothesis can match anywhere else on it. Its answer is then "the pattern
 holds where I put it" AND "none of the filled cells had to stay empty": a
@@ -14,20 +14,20 @@ from typing import Sequence
 
 import numpy as np
 
-from c4drake.game.board import RED, YELLOW, Board, other
+from c4drake.game.board import NAME, RED, YELLOW, Board, other
 from c4drake.learn.answers import AnswerLog
 from c4drake.learn.composer import Composer, moved
 from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import PRIOR_EMPTY, Cell, VersionSpace
 from c4drake.learn.hypothetical import Assign
-from c4drake.learn.questions import Candidate, CleanForm, Offset, Question, QuestionMaker
+from c4drake.learn.questions import Candidate, CleanForm, Lesson, Offset, Question, QuestionMaker
 from c4drake.learn.wording import noun_at, shift_words
 
 
 @dataclass(frozen=True)
 class CleanPlan:
     """A combined question worth building: the empty cells to fill (with the open cells
-    under them), the red chips to take away and where to move the pattern; ``parts``:
+    under them), the opponent's chips to take away and where to move the pattern; ``parts``:
     how many question types its board tests at once."""
 
     parts: int
@@ -40,9 +40,9 @@ class CleanQuestions(QuestionMaker):
     """The clean questions worth asking now, scored; ``answers`` holds the combinations
     already answered "no", which are not asked again."""
 
-    def __init__(self, demo: Board, types: Sequence[str], vs: VersionSpace, empties: EmptyCells,
+    def __init__(self, demo: Board, lesson: Lesson, types: Sequence[str], vs: VersionSpace, empties: EmptyCells,
                  composer: Composer, answers: AnswerLog) -> None:
-        super().__init__(demo, types, vs, empties, composer)
+        super().__init__(demo, lesson, types, vs, empties, composer)
         self.answers = answers
         # per board: the chips' matches away from the pattern's own offset (VersionSpace.other_matches)
         self._other_matches: dict[tuple, list[np.ndarray]] = {}
@@ -69,7 +69,7 @@ class CleanQuestions(QuestionMaker):
                 q = self._question_for(plan)
                 if q is None:
                     continue
-                ans, _ = self.vs.evaluate_at(q.board, YELLOW, e_req, plan.at)
+                ans, _ = self.vs.evaluate_at(q.board, self.player, e_req, plan.at)
                 base_no = alive & ~ans
                 if base_no.any():
                     if not (alive & ans).any():
@@ -102,7 +102,7 @@ class CleanQuestions(QuestionMaker):
                 by_kind.setdefault(0 if t[0] == 0 else 1 if t[1] == 0 else 2, t)
             offsets = [by_kind[k] for k in (2, 1, 0) if k in by_kind] + offsets
         # a hypothesis that matches inside the pattern itself spoils every such board: skip
-        _, inside = self.vs.evaluate_at(self.composer.with_supports(chips), YELLOW,
+        _, inside = self.vs.evaluate_at(self.composer.with_supports(chips), self.player,
                                         sorted(self.empties.required), (0, 0))
         if (inside[:, None, :] & self.vs.alive).any():
             return []
@@ -142,7 +142,7 @@ class CleanQuestions(QuestionMaker):
             grid = b.grid if isinstance(b, Board) else b
             key = (grid.tobytes(), e_req, at)
             if key not in self._other_matches:
-                self._other_matches[key] = self.vs.other_matches(grid, YELLOW, list(e_req), at)
+                self._other_matches[key] = self.vs.other_matches(grid, self.player, list(e_req), at)
             return not self.vs.spoiled(self._other_matches[key], alive_sets)
 
         for v in ((4, 5, 0, 1, 2, 3) if fill else (0,)):
@@ -152,7 +152,7 @@ class CleanQuestions(QuestionMaker):
             assign = moved(base, at)
             clear = [(r + dr, c + dc) for r, c in (self.empties.open - fill) | self.empties.required]
             if (dr, dc) != (0, 0):
-                clear += [p for p in self.yellow if p not in assign]
+                clear += [p for p in self.own if p not in assign]
             if not clean(self.composer.sure_grid(assign, clear)):
                 continue  # the fixed cells alone already match elsewhere: no layout can be clean
             made = self.composer.compose(base, at, clear, 0, accept=clean, tries=8 if v == 3 or not fill else 0)
@@ -166,15 +166,15 @@ class CleanQuestions(QuestionMaker):
             if removed or turned:
                 kinds.append("p2_actions")
             if removed:
-                words.append(f"took away {noun_at('red chip', removed)}")
+                words.append(f"took away {noun_at(NAME[self.opponent] + ' chip', removed)}")
             if turned:
-                words.append(f"changed {noun_at('red chip', turned)} into yellow")
+                words.append(f"changed {noun_at(NAME[self.opponent] + ' chip', turned)} into {NAME[self.player]}")
             if fill:
                 kinds.insert(0, "either_actions")
                 words.append(f"dropped chips into {noun_at('empty cell', fill)}"
                              + (" (before moving it)" if (dr, dc) != (0, 0) else ""))
             text = "I " + ", ".join(words[:-1]) + (" and " if len(words) > 1 else "") + words[-1]
-            return self.question(tuple(kinds), made, YELLOW, text, CleanForm(fill, plan.reds, at))
+            return self.question(tuple(kinds), made, self.player, text, CleanForm(fill, plan.reds, at))
         return None
 
     def _fill_colours(self, fill: frozenset[Cell], v: int) -> Assign:
@@ -183,7 +183,7 @@ class CleanQuestions(QuestionMaker):
         if v < 4:
             return {(r, c): (RED, YELLOW, RED if r % 2 == 0 else YELLOW, RED if c % 2 == 0 else YELLOW)[v]
                     for r, c in fill}
-        ny, nr = len(self.yellow), len(self.red)
+        ny, nr = self.demo.count(YELLOW), self.demo.count(RED)
         out = {}
         for r, c in sorted(fill, key=lambda p: (p[1], p[0])):
             below = out.get((r - 1, c), self.demo[r - 1, c] if r > 0 else 0)

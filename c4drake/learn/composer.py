@@ -77,10 +77,11 @@ def clutter(board: Board, assign: Assign) -> int:
 
 class Composer:
     """Question boards made from the demonstration ``demo`` (its branch ``demo_branch``);
-    none is a win by ``known``."""
+    none is already decided by ``known`` the way the questions ask (``asks``: a win, or a loss)."""
 
-    def __init__(self, demo: Board, demo_branch: Branch, known: RuleSet | None) -> None:
+    def __init__(self, demo: Board, demo_branch: Branch, known: RuleSet | None, asks: str = "win") -> None:
         self.demo, self.demo_branch = demo, demo_branch
+        self.asks = asks
         self.rows, self.columns = demo.rows, demo.columns
         self.known = known
         # each cell's bitboard bit (rules.bit), to test known conditions without rules.bitboards
@@ -124,17 +125,19 @@ class Composer:
         return _copy(made)
 
     def known_win(self, board: Board, player: int) -> bool:
-        """Whether a known condition already calls ``board`` a win (remembered per board)."""
+        """Whether a known condition already calls ``board`` a win for ``player`` (a loss, when the
+        questions ask about losses): such a board would teach nothing. Remembered per board."""
         if self.known is None:
             return False
         key = (board.grid.tobytes(), player)
         if key not in self._known_wins:
+            loss = self.asks == "loss"
             if self._cell_bits is None:
-                self._known_wins[key] = self.known.is_win(board, player)
+                self._known_wins[key] = (self.known.is_loss if loss else self.known.is_win)(board, player)
             else:
                 mine = int(self._cell_bits[board.grid == player].sum())
                 theirs = int(self._cell_bits[board.grid == other(player)].sum())
-                self._known_wins[key] = self.known.wins_bits(mine, theirs, player)
+                self._known_wins[key] = (self.known.loses_bits if loss else self.known.wins_bits)(mine, theirs, player)
         return self._known_wins[key]
 
     def with_supports(self, chips: Assign) -> Board:

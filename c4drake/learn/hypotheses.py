@@ -4,10 +4,10 @@ A hypothesis says which demonstrated cells matter and what each needs, where
 the pattern may be placed, and who wins by it. It is split in two factors so
 that it can be kept exactly and evaluated fast:
 
-* **H1** (explicit): ``S`` -- a bitmask over the demonstrated chips (yellow
-  chips = ``own`` cells, red chips = ``other`` cells), with at least one own
+* **H1** (explicit): ``S`` -- a bitmask over the demonstrated chips (the chips of
+  the player whose pattern it is = ``own`` cells, the opponent's = ``other`` cells), with at least one own
   cell; ``T`` -- the translation class (only where shown, along its row, along
-  its column, anywhere); ``W`` -- winners (yellow only, or both). All
+  its column, anywhere); ``W`` -- who it is about (only the demonstrated player, or both). All
   ``2^n x 4 x 2`` hypotheses are held in numpy arrays of mismatch counts (how
   many answers each contradicts), so a noisy answer can be outvoted later.
 * **E** (group testing): which empty cells near the demonstrated chips must
@@ -28,8 +28,8 @@ from c4drake.game.board import Board, other
 
 SHOWN, ROW, COLUMN, ANY = 0, 1, 2, 3
 T_NAMES = ("only where shown", "along its row", "along its column", "anywhere")
-YELLOW_ONLY, BOTH = 0, 1
-PRIOR_YELLOW, PRIOR_RED = 0.9, 0.05
+ONLY, BOTH = 0, 1
+PRIOR_OWN, PRIOR_OTHER = 0.9, 0.05
 PRIOR_T = (0.067, 0.067, 0.067, 0.8)
 PRIOR_W = (0.15, 0.85)
 PRIOR_EMPTY = 0.03
@@ -55,25 +55,26 @@ class Evaluation:
 class VersionSpace:
     """Explicit H1 factor: mismatch counts over (T, W, S)."""
 
-    def __init__(self, yellow: list[Cell], red: list[Cell], rows: int, columns: int,
-                 fix_yellow: bool = False, fix_red: bool = False, fix_shown: bool = False,
+    def __init__(self, own: list[Cell], others: list[Cell], rows: int, columns: int, subject: int = 1,
+                 fix_own: bool = False, fix_other: bool = False, fix_shown: bool = False,
                  fix_colour: bool = False) -> None:
-        self.yellow, self.red = list(yellow), list(red)
-        self.cells = self.yellow + self.red
+        self.own, self.others = list(own), list(others)
+        self.subject = subject  # the player whose pattern the demonstration shows
+        self.cells = self.own + self.others
         self.n = len(self.cells)
         if self.n > 18:
             raise ValueError(f"the demonstration has {self.n} chips; I can learn from at most 18")
         self.rows, self.columns = rows, columns
-        self.ny = len(self.yellow)
-        self.ymask = (1 << self.ny) - 1
+        self.n_own = len(self.own)
+        self.own_mask = (1 << self.n_own) - 1
         self.full = (1 << self.n) - 1
         self.S = np.arange(1 << self.n, dtype=np.int64)
         allowed = np.zeros((4, 2, 1 << self.n), dtype=bool)
-        ok = (self.S & self.ymask) != 0
-        if fix_yellow:
-            ok &= (self.S & self.ymask) == self.ymask
-        if fix_red:
-            ok &= (self.S & ~self.ymask & self.full) == (self.full & ~self.ymask)
+        ok = (self.S & self.own_mask) != 0
+        if fix_own:
+            ok &= (self.S & self.own_mask) == self.own_mask
+        if fix_other:
+            ok &= (self.S & ~self.own_mask & self.full) == (self.full & ~self.own_mask)
         allowed[:, :, :] = ok
         if fix_shown:
             allowed[1:] = False
@@ -86,7 +87,7 @@ class VersionSpace:
         self._k_cols = 1 + np.arange(2 * columns - 1)[None, None, :]
         self._shifted = ((np.array([r for r, _ in self.cells])[:, None, None] + self._k_rows) * 3 * columns
                          + np.array([c for _, c in self.cells])[:, None, None] + self._k_cols)
-        own_cell = (np.arange(self.n) < self.ny)[:, None, None]
+        own_cell = (np.arange(self.n) < self.n_own)[:, None, None]
         self._wants = {p: np.where(own_cell, p, other(p)).astype(np.int8) for p in (1, 2)}
         self._bit_weight = (np.int64(1) << np.arange(self.n, dtype=np.int64))[:, None, None]
         self._alive_key: bytes | None = None
@@ -96,13 +97,13 @@ class VersionSpace:
         self._answers_cap = max(16, min(4096, (64 << 20) // (16 << self.n)))
         self.popcount = np.array([bin(int(s)).count("1") for s in self.S], dtype=np.int16)
         # prior plausibility, used only to choose questions (never to decide):
-        # demonstrated yellow chips usually matter, red ones are usually supports,
-        # patterns usually go anywhere and both colours usually win by them
-        ny_in = self.popcount[self.S & self.ymask]
-        nr_in = self.popcount[self.S & ~self.ymask & self.full]
-        nr = self.n - self.ny
-        log_s = (ny_in * np.log(PRIOR_YELLOW) + (self.ny - ny_in) * np.log(1 - PRIOR_YELLOW)
-                 + nr_in * np.log(PRIOR_RED) + (nr - nr_in) * np.log(1 - PRIOR_RED))
+        # the demonstrated player's chips usually matter, the opponent's are usually supports,
+        # patterns usually go anywhere and both colours usually win (or lose) by them
+        ny_in = self.popcount[self.S & self.own_mask]
+        nr_in = self.popcount[self.S & ~self.own_mask & self.full]
+        nr = self.n - self.n_own
+        log_s = (ny_in * np.log(PRIOR_OWN) + (self.n_own - ny_in) * np.log(1 - PRIOR_OWN)
+                 + nr_in * np.log(PRIOR_OTHER) + (nr - nr_in) * np.log(1 - PRIOR_OTHER))
         w = np.exp(log_s - log_s.max())
         self.weight = (np.array(PRIOR_T)[:, None, None] * np.array(PRIOR_W)[None, :, None] * w[None, None, :])
 
@@ -142,12 +143,12 @@ class VersionSpace:
 
     def pick(self, general: bool) -> tuple[int, int, int]:
         """(T, W, S) of the most specific (or, for guessing answers, the most plausible
-        general) alive hypothesis: general = widest placement and winners, all yellow
-        chips, fewest red chips."""
+        general) alive hypothesis: general = widest placement and players, all own
+        chips, fewest other chips."""
         t_idx, w_idx, s_idx = np.nonzero(self.alive)
         s = self.S[s_idx]
-        ycount = self.popcount[s & self.ymask]
-        rcount = self.popcount[s & ~self.ymask & self.full]
+        ycount = self.popcount[s & self.own_mask]
+        rcount = self.popcount[s & ~self.own_mask & self.full]
         tg = np.array(T_GENERALITY)[t_idx]
         if general:  # np.lexsort: the last key is the primary one
             key = np.lexsort((s, t_idx, rcount, -ycount, -w_idx, -tg))
@@ -192,7 +193,7 @@ class VersionSpace:
 
     def _subsets_of_any(self, masks: np.ndarray) -> np.ndarray:
         y = np.zeros(self.S.shape, dtype=bool)
-        for m in np.unique(masks[(masks & self.ymask) != 0]):
+        for m in np.unique(masks[(masks & self.own_mask) != 0]):
             y |= (self.S & ~int(m)) == 0
         return y
 
@@ -233,13 +234,13 @@ class VersionSpace:
         yes_t = in_class[:, None] & here[None, :]
         ans = np.zeros((4, 2, len(self.S)), dtype=bool)
         ans[:, BOTH] = yes_t
-        if player == 1:
-            ans[:, YELLOW_ONLY] = yes_t
+        if player == self.subject:
+            ans[:, ONLY] = yes_t
         return ans, spurious
 
     def other_matches(self, board: Board | np.ndarray, player: int, empty: list[Cell],
                       at: tuple[int, int]) -> list[np.ndarray]:
-        """Per placement class T, the distinct match masks (holding a yellow chip) at the
+        """Per placement class T, the distinct match masks (holding an own chip) at the
         offsets T allows other than ``at``: ``evaluate_at``'s spurious[T, S] is "S is a
         subset of one of them". Kept small, so a board's can be remembered and tested
         against each round's alive hypotheses cheaply (see ``spoiled``). On a grid with
@@ -252,7 +253,7 @@ class VersionSpace:
         o_r, o_c = self.rows - 1, self.columns - 1
         out = []
         for region in (M[o_r, o_c:o_c + 1], M[o_r, :], M[:, o_c], M.ravel()):
-            out.append(np.unique(region[(region & self.ymask) != 0]))
+            out.append(np.unique(region[(region & self.own_mask) != 0]))
         return out
 
     def alive_sets(self) -> list[np.ndarray]:
@@ -292,7 +293,7 @@ class VersionSpace:
                               self._subsets_of_any(rest)])
             ans = np.zeros((4, 2, len(self.S)), dtype=bool)
             ans[:, BOTH] = yes_t
-            if player == 1:
-                ans[:, YELLOW_ONLY] = yes_t
+            if player == self.subject:
+                ans[:, ONLY] = yes_t
             out.append(ans)
         return out[0], out[1]

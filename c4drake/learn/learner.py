@@ -42,7 +42,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any, Sequence
 
-from c4drake.game.board import EMPTY, RED, YELLOW, Board
+from c4drake.game.board import EMPTY, NAME, RED, YELLOW, Board
 from c4drake.game.gametree import GameTree
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.learn.answers import AnswerLog
@@ -51,7 +51,7 @@ from c4drake.learn.composer import Composer
 from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import ANY, BOTH, ROW, SHOWN, Cell, VersionSpace
 from c4drake.learn.plain import PlainQuestions
-from c4drake.learn.questions import ALL, Candidate, Question
+from c4drake.learn.questions import ALL, Candidate, Lesson, Question
 from c4drake.learn.wording import describe, shape_name, unconfirmed
 
 
@@ -68,7 +68,8 @@ class Reading:
 
 
 class ConditionLearner:
-    """Learns one win condition from ``demo`` (a yellow win) by asking questions.
+    """Learns one condition from ``demo`` by asking questions: by default a way to win
+    shown with yellow chips; ``lesson`` says whose chips show it and whether it wins or loses.
 
     ``known``: rules already learned; no question board is a win by them, so
     every answer is about the new condition. ``budget``: the most questions.
@@ -78,17 +79,20 @@ class ConditionLearner:
     """
 
     def __init__(self, demo: Board, known: RuleSet | None = None, budget: int = 15,
-                 question_types: Sequence[str] = ALL, tree: GameTree | None = None) -> None:
+                 question_types: Sequence[str] = ALL, tree: GameTree | None = None,
+                 lesson: Lesson = Lesson()) -> None:
         """``tree``: the game the pre-win answers set up (default: two players taking turns on
         ``demo``'s board); the demonstration becomes a branch of it."""
         unknown = [t for t in question_types if t not in ALL]
         if unknown:
             raise ValueError(f"unknown question type {unknown[0]!r} (choose from {', '.join(ALL)})")
-        if demo.count(YELLOW) == 0:
-            raise ValueError("the demonstration has no yellow chip: show me a way for yellow to win")
-        if known is not None and known.conditions and known.is_win(demo, YELLOW):
-            raise ValueError(f"that board is already a win by '{known.winning_condition(demo, YELLOW).name}'; "
-                             "please show me a different way to win")
+        who, way = NAME[lesson.player], "lose" if lesson.asks == "loss" else "win"
+        if demo.count(lesson.player) == 0:
+            raise ValueError(f"the demonstration has no {who} chip: show me a way for {who} to {way}")
+        if known is not None and known.conditions and lesson.holds(known, demo, lesson.player):
+            found = (known.losing_condition if lesson.asks == "loss" else known.winning_condition)(demo, lesson.player)
+            raise ValueError(f"that board is already a {lesson.asks} by '{found.name}'; please show me a different "
+                             f"way to {way}")
         self.demo = demo.copy()
         self.rows, self.columns = demo.rows, demo.columns
         self.known = known if known is not None and known.conditions else None
@@ -99,16 +103,17 @@ class ConditionLearner:
             raise ValueError(f"the demonstration is {self.rows} x {self.columns}, the game's board "
                              f"{self.tree.rows} x {self.tree.columns}")
         self.demo_branch = self.tree.from_board(demo, pad=True)
-        self.yellow = demo.chips(YELLOW)
-        self.red = demo.chips(RED)
-        self.vs = VersionSpace(self.yellow, self.red, self.rows, self.columns,
-                               fix_yellow="p1_count" not in self.types, fix_red="p2_actions" not in self.types,
+        self.lesson = lesson
+        self.own = demo.chips(lesson.player)
+        self.others = demo.chips(lesson.opponent)
+        self.vs = VersionSpace(self.own, self.others, self.rows, self.columns, subject=lesson.player,
+                               fix_own="p1_count" not in self.types, fix_other="p2_actions" not in self.types,
                                fix_shown="p1_translation" not in self.types, fix_colour="colour" not in self.types)
         self.empties = EmptyCells(demo, asked="either_actions" in self.types)
-        self.composer = Composer(self.demo, self.demo_branch, self.known)
+        self.composer = Composer(self.demo, self.demo_branch, self.known, lesson.asks)
         self.answers = AnswerLog(self.vs, self.empties)
-        self.plain = PlainQuestions(self.demo, self.types, self.vs, self.empties, self.composer)
-        self.clean = CleanQuestions(self.demo, self.types, self.vs, self.empties, self.composer, self.answers)
+        self.plain = PlainQuestions(self.demo, lesson, self.types, self.vs, self.empties, self.composer)
+        self.clean = CleanQuestions(self.demo, lesson, self.types, self.vs, self.empties, self.composer, self.answers)
         self.history: list[tuple[Question, bool]] = []
         self._contradicted = 0
         self._reask: Question | None = None
@@ -170,7 +175,7 @@ class ConditionLearner:
     # -- results ----------------------------------------------------------------------------
     def _reading(self) -> Reading:
         t, w, s = self.vs.pick(general=False)
-        chips = [(p, "own" if i < len(self.yellow) else "other")
+        chips = [(p, "own" if i < len(self.own) else "other")
                  for i, p in enumerate(self.vs.cells) if (s >> i) & 1]
         empties = sorted(self.empties.required | self.empties.open)
         empty_set = set(empties)
@@ -192,31 +197,34 @@ class ConditionLearner:
             anchors = tuple((ar, c) for c in range(self.columns))
         else:
             anchors = tuple((r, ac) for r in range(self.rows))
-        winners = (YELLOW, RED) if reading.winners == BOTH else (YELLOW,)
+        players = (YELLOW, RED) if reading.winners == BOTH else (self.lesson.player,)
         extra = {"description": self.describe(), "questions": len(self.history),
                  "learned_from": self.demo.to_text()}
-        return Condition(shape_name(reading.cells), reading.cells, anchors, winners, extra)
+        if self.lesson.asks == "loss":
+            return Condition.losing(shape_name(reading.cells), reading.cells, anchors, players, extra)
+        return Condition(shape_name(reading.cells), reading.cells, anchors, players, extra)
 
     def describe(self) -> str:
         """The condition in words, e.g. "four yellow chips in a column, anywhere; red wins the same way"."""
         reading = self._reading()
-        return describe(reading.cells, reading.anchor, reading.placement, reading.winners)
+        return describe(reading.cells, reading.anchor, reading.placement, reading.winners, self.lesson.player,
+                        self.lesson.asks)
 
     def example_board(self) -> Board:
-        """A legal board that the learned condition calls a yellow win (the pattern where shown)."""
+        """A legal board that the learned condition decides as shown (the pattern where shown)."""
         reading = self._reading()
         ar, ac = reading.anchor
-        assign = {(ar + dr, ac + dc): {"own": YELLOW, "other": RED, "empty": EMPTY}[kind]
+        assign = {(ar + dr, ac + dc): {"own": self.lesson.player, "other": self.lesson.opponent, "empty": EMPTY}[kind]
                   for dr, dc, kind in reading.cells}
         for variant in range(4):
             made = self.composer.compose(assign, (0, 0), (), variant)
-            if made is not None and not self.composer.known_win(made.board, YELLOW):
+            if made is not None and not self.composer.known_win(made.board, self.lesson.player):
                 return made.board
         return self.demo.copy()
 
     def unconfirmed(self) -> list[str]:
         """What the questions did not settle (the most specific reading was kept)."""
-        return unconfirmed(self.vs, self.empties.open, self.empties.asked)
+        return unconfirmed(self.vs, self.empties.open, self.empties.asked, self.lesson.player, self.lesson.asks)
 
 
 __all__ = ["ConditionLearner"]

@@ -1,10 +1,11 @@
 """Plain questions: one change to the demonstration, read over every placement.
 
-The pattern moved or its colours swapped (where it may go, and whether red
-wins the same way), one yellow chip turned red (which yellow chips are
-needed), doubtful red chips taken away (which red chips matter). They are
-ranked in the paper's order: placement and colour first, then the yellow
-chips, then the red ones, each by how evenly its answer splits the
+The pattern moved or its colours swapped (where it may go, and whether the
+opponent wins, or loses, the same way), one of the player's chips turned into
+the opponent's (which of them are needed), doubtful chips of the opponent taken
+away (which of them matter). They are ranked in the paper's order: placement
+and colour first, then the player's chips, then the opponent's, each by how
+evenly its answer splits the
 remaining (prior-weighted) hypotheses.
 """
 from __future__ import annotations
@@ -12,7 +13,7 @@ from __future__ import annotations
 from itertools import chain
 from typing import Iterable, Iterator, Sequence
 
-from c4drake.game.board import RED, YELLOW, other
+from c4drake.game.board import NAME, RED, YELLOW, other
 from c4drake.learn.hypotheses import ANY, Cell
 from c4drake.learn.questions import Candidate, CountForm, Question, QuestionMaker, RedForm, ShiftForm
 from c4drake.learn.wording import cell_words, noun_at, shift_words
@@ -22,17 +23,17 @@ class PlainQuestions(QuestionMaker):
     """The plain questions worth asking now, scored."""
 
     def scored(self, reask: Question | None) -> list[Candidate]:
-        """Translation/colour, red-chip and yellow-count questions, in the paper's order."""
+        """Translation/colour, opponent-chip and player-count questions, in the paper's order."""
         out: list[Candidate] = []
         alive = self.vs.alive
         total = self.vs.mass(alive)
         variants = (0, 1) if reask is not None else (0,)
         order = 0
         ymask = 0
-        for i in range(len(self.yellow)):
+        for i in range(len(self.own)):
             if self.vs.bit_status(i) != "out":
                 ymask |= 1 << i
-        full_yellow = alive & ((self.vs.S & ymask) == ymask)[None, None, :]
+        full_own = alive & ((self.vs.S & ymask) == ymask)[None, None, :]
         guess = self.vs.pick(general=True)
         for variant in variants:
             for q in chain(self._translations(variant), self._reds(variant), self._counts(variant, reask)):
@@ -56,24 +57,24 @@ class PlainQuestions(QuestionMaker):
                     klass = 4
                 else:  # the paper's order: P1 (placement and colour, then count), P2, either
                     klass = {"p1_translation": 1, "colour": 1, "p1_count": 2}.get(q.kind, 3)
-                    if klass == 1 and not ((full_yellow & gone_if_yes).any() and (full_yellow & gone_if_no).any()):
+                    if klass == 1 and not ((full_own & gone_if_yes).any() and (full_own & gone_if_no).any()):
                         klass = 3  # it only settles placements of part of the pattern: count first
                 out.append(Candidate((klass, -round(split, 9), chips, order), q))
         return out
 
     def _translations(self, variant: int) -> Iterator[Question]:
-        """The pattern moved (with or without its doubtful red chips) and/or its colours swapped."""
+        """The pattern moved (with or without the opponent's doubtful chips) and/or its colours swapped."""
         parts = self.vs.open_parts()
         can_t = "p1_translation" in self.types and parts["T"]
         can_w = "colour" in self.types and parts["W"]
         if not (can_t or can_w):
             return
         live = self.live_chips()
-        ny = len(self.yellow)
-        # also the pattern without the red chips still in doubt: moving it where they would
+        ny = len(self.own)
+        # also the pattern without the opponent's chips still in doubt: moving it where they would
         # fall off the board (or need other supports) asks about them at the same time
         sure = {p: v for p, v in live.items()
-                if v == YELLOW or self.vs.bit_status(ny + self.red.index(p)) == "in"}
+                if v == self.player or self.vs.bit_status(ny + self.others.index(p)) == "in"}
         plans = [(live, (0, 0))] if can_w else []
         if can_t:
             plans += [(live, t) for t in self.offsets(live)]
@@ -95,8 +96,9 @@ class PlainQuestions(QuestionMaker):
                 clear = moved(self.empties.required, dr, dc) + moved(self.empties.open, dr, dc)
                 if (dr, dc) != (0, 0):
                     landed = {(r + dr, c + dc) for r, c in base}
-                    clear += [p for p in self.yellow if p not in landed]
-                made = self.composer.compose(base, (dr, dc), clear, variant, player=RED if swap else YELLOW)
+                    clear += [p for p in self.own if p not in landed]
+                asked = self.opponent if swap else self.player
+                made = self.composer.compose(base, (dr, dc), clear, variant, player=asked)
                 if made is None:
                     continue
                 kinds: tuple[str, ...] = ()
@@ -104,16 +106,17 @@ class PlainQuestions(QuestionMaker):
                 if (dr, dc) != (0, 0):
                     kinds += ("p1_translation",)
                     what = ("the whole pattern" if len(chips) == len(live)
-                            else "the pattern without its doubtful red chips")
+                            else f"the pattern without its doubtful {NAME[self.opponent]} chips")
                     words.append(f"I moved {what} " + shift_words(dr, dc))
                 if swap:
                     kinds += ("colour",)
-                    words.append("I swapped the colours (red now has yellow's chips)")
-                yield self.question(kinds, made, RED if swap else YELLOW, " and ".join(words),
+                    words.append(f"I swapped the colours ({NAME[self.opponent]} now has "
+                                 f"{NAME[self.player]}'s chips)")
+                yield self.question(kinds, made, asked, " and ".join(words),
                                     ShiftForm(dr == 0, dc == 0, swap))
 
     def _counts(self, variant: int, reask: Question | None) -> Iterator[Question]:
-        """One yellow chip changed into red. When asking again (after a surprising answer)
+        """One of the player's chips changed into the opponent's. When asking again (after a surprising answer)
         and the pattern is known to go anywhere, the same change on a moved copy, so the
         rest of the board (and any other way to win on it) differs."""
         if "p1_count" not in self.types:
@@ -123,12 +126,12 @@ class PlainQuestions(QuestionMaker):
             alive_t = self.vs.alive.any(axis=(1, 2))
             if alive_t[ANY] and alive_t.sum() == 1:
                 offsets += self.offsets(self.live_chips(), per_kind=2)
-        for i, p in enumerate(self.yellow):
+        for i, p in enumerate(self.own):
             if self.vs.bit_status(i) != "open":
                 continue
             for dr, dc in offsets:
                 base = self.demo_assign()
-                base[p] = RED
+                base[p] = self.opponent
                 moved_empties = [(r + dr, c + dc) for r, c in self.empties.cells
                                  if 0 <= r + dr < self.rows and 0 <= c + dc < self.columns]
                 req = [(r + dr, c + dc) for r, c in self.empties.required]
@@ -139,12 +142,13 @@ class PlainQuestions(QuestionMaker):
                 made = self.composer.compose(base, (dr, dc), req, variant, soft_clear=opened)
                 if made is not None:
                     where = "" if (dr, dc) == (0, 0) else " (on a copy moved " + shift_words(dr, dc) + ")"
-                    yield self.question(("p1_count",), made, YELLOW,
-                                        f"I changed the yellow chip at {cell_words([p])} into a red one{where}",
+                    yield self.question(("p1_count",), made, self.player,
+                                        f"I changed the {NAME[self.player]} chip at {cell_words([p])} into a "
+                                        f"{NAME[self.opponent]} one{where}",
                                         CountForm(p))
 
     def _reds(self, variant: int) -> Iterator[Question]:
-        """Red chips taken away (or turned yellow under other chips): all the doubtful ones,
+        """The opponent's chips taken away (or turned into the player's under other chips): all the doubtful ones,
         else two halves that can both be asked (so a "yes" to one leaves an askable rest)."""
         if "p2_actions" not in self.types:
             return
@@ -164,10 +168,11 @@ class PlainQuestions(QuestionMaker):
                 if made is not None:
                     words = []
                     if removed:
-                        words.append(f"I took away {noun_at('red chip', removed)}")
+                        words.append(f"I took away {noun_at(NAME[self.opponent] + ' chip', removed)}")
                     if turned:
-                        words.append(f"I changed {noun_at('red chip', turned)} into yellow")
-                    q = self.question(("p2_actions",), made, YELLOW, " and ".join(words), RedForm(key))
+                        words.append(f"I changed {noun_at(NAME[self.opponent] + ' chip', turned)} into "
+                                     f"{NAME[self.player]}")
+                    q = self.question(("p2_actions",), made, self.player, " and ".join(words), RedForm(key))
                 built[key] = q
             return built[key]
 

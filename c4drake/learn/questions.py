@@ -14,19 +14,45 @@ from typing import Iterable, Sequence
 
 import numpy as np
 
-from c4drake.game.board import EMPTY, NAME, RED, YELLOW, Board
+from c4drake.game.board import EMPTY, NAME, RED, YELLOW, Board, other
 from c4drake.game.gametree import Branch
 from c4drake.game.operations import Operation
+from c4drake.game.rules import RuleSet
 from c4drake.learn.composer import Composer
 from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import Cell, VersionSpace
 from c4drake.learn.hypothetical import Assign, Hypothetical
 
 ALL: tuple[str, ...] = ("p1_count", "p1_translation", "p2_actions", "either_actions", "colour")
+ASKS = ("win", "loss")
 # the teaching transcript's names for the question types (a contract)
 TRANSCRIPT_TYPES = {"p1_count": "count", "p1_translation": "translation", "p2_actions": "other-player",
                     "either_actions": "either-player", "colour": "colour"}
 Offset = tuple[int, int]
+
+
+@dataclass(frozen=True)
+class Lesson:
+    """What a demonstration shows: whose chips make the pattern (``player``), and whether making
+    it wins or loses (``asks``): every question about it asks the same ("Is this a loss for red?")."""
+
+    player: int = YELLOW
+    asks: str = "win"
+
+    def __post_init__(self) -> None:
+        if self.player not in (YELLOW, RED) or self.asks not in ASKS:
+            raise ValueError(f"a lesson is about player 1 or 2 and a win or a loss, got {self.player}, {self.asks!r}")
+
+    @property
+    def opponent(self) -> int:
+        return other(self.player)
+
+    def text(self, player: int) -> str:
+        return f"Is this a {self.asks} for {NAME[player]}?"
+
+    def holds(self, rules: RuleSet, board: Board, player: int) -> bool:
+        """Whether ``rules`` already say what the question asks (a known way to win, or to lose)."""
+        return rules.is_loss(board, player) if self.asks == "loss" else rules.is_win(board, player)
 
 
 @dataclass(frozen=True)
@@ -40,21 +66,21 @@ class ShiftForm:
 
 @dataclass(frozen=True)
 class CountForm:
-    """One demonstrated yellow chip changed into red."""
+    """One of the demonstrated player's chips changed into the opponent's."""
 
     chip: Cell
 
 
 @dataclass(frozen=True)
 class RedForm:
-    """Demonstrated red chips taken away (or turned yellow under other chips)."""
+    """Demonstrated chips of the opponent taken away (or turned into the player's under other chips)."""
 
     reds: tuple[Cell, ...]
 
 
 @dataclass(frozen=True)
 class CleanForm:
-    """The pattern moved by ``at``, without the red chips ``reds``, with the empty cells
+    """The pattern moved by ``at``, without the opponent's chips ``reds``, with the empty cells
     ``filled`` filled, on a board where no remaining hypothesis matches anywhere else."""
 
     filled: frozenset[Cell]
@@ -67,7 +93,7 @@ Form = ShiftForm | CountForm | RedForm | CleanForm
 
 @dataclass
 class Question:
-    """One yes/no question: "Is this (hypothetical) board a win for yellow/red?"
+    """One yes/no question: "Is this (hypothetical) board a win (a loss) for yellow/red?"
 
     ``kind`` is the main question type (one of ``ALL``), ``kinds`` every type
     the board tests at once; ``operations`` are the game tree's operations that
@@ -77,6 +103,7 @@ class Question:
     """
 
     kind: str
+    asks: str
     branch: Branch
     board: Board
     player: int
@@ -108,29 +135,31 @@ class Candidate:
 
 
 class QuestionMaker:
-    """What every kind of question is made from: the demonstration, the question types
-    that may be asked, what the answers so far say (``vs``, ``empties``) and the composer."""
+    """What every kind of question is made from: the demonstration and what it shows
+    (``lesson``), the question types that may be asked, what the answers so far say
+    (``vs``, ``empties``) and the composer."""
 
-    def __init__(self, demo: Board, types: Sequence[str], vs: VersionSpace, empties: EmptyCells,
+    def __init__(self, demo: Board, lesson: Lesson, types: Sequence[str], vs: VersionSpace, empties: EmptyCells,
                  composer: Composer) -> None:
-        self.demo = demo
+        self.demo, self.lesson = demo, lesson
+        self.player, self.opponent = lesson.player, lesson.opponent
         self.rows, self.columns = demo.rows, demo.columns
-        self.yellow, self.red = demo.chips(YELLOW), demo.chips(RED)
+        self.own, self.others = demo.chips(self.player), demo.chips(self.opponent)
         self.types = tuple(types)
         self.vs, self.empties, self.composer = vs, empties, composer
 
     def demo_assign(self) -> Assign:
-        return {p: YELLOW for p in self.yellow} | {p: RED for p in self.red}
+        return {p: self.player for p in self.own} | {p: self.opponent for p in self.others}
 
     def live_chips(self) -> Assign:
         """The demonstrated chips that may still matter (those known not to are left out)."""
-        return {p: (YELLOW if i < len(self.yellow) else RED) for i, p in enumerate(self.vs.cells)
+        return {p: (self.player if i < len(self.own) else self.opponent) for i, p in enumerate(self.vs.cells)
                 if self.vs.bit_status(i) != "out"}
 
     def open_red(self) -> list[Cell]:
-        """The demonstrated red chips still in doubt."""
-        ny = len(self.yellow)
-        return [p for i, p in enumerate(self.red) if self.vs.bit_status(ny + i) == "open"]
+        """The opponent's demonstrated chips still in doubt."""
+        ny = len(self.own)
+        return [p for i, p in enumerate(self.others) if self.vs.bit_status(ny + i) == "open"]
 
     def offsets(self, chips: Iterable[Cell], per_kind: int = 3) -> list[Offset]:
         """Translations that keep the chips on the board, nearest first, per direction."""
@@ -151,13 +180,13 @@ class QuestionMaker:
         return chosen
 
     def red_change(self, assign: Assign, reds: Iterable[Cell]) -> tuple[list[Cell], list[Cell]]:
-        """Take away the given red chips (or turn them yellow where chips rest on them):
+        """Take away the given chips of the opponent (or turn them into the player's where chips rest on them):
         (those taken away, those turned)."""
         removed, turned = [], []
         for r, c in sorted(reds, reverse=True):
             above = any(assign.get((rr, c), EMPTY) != EMPTY for rr in range(r + 1, self.rows))
             if above:
-                assign[(r, c)] = YELLOW
+                assign[(r, c)] = self.player
                 turned.append((r, c))
             else:
                 assign[(r, c)] = EMPTY
@@ -166,6 +195,6 @@ class QuestionMaker:
 
     def question(self, kinds: tuple[str, ...], made: Hypothetical, player: int, change: str, form: Form) -> Question:
         """The question "is ``made``'s board a win for ``player``?", made by ``change``."""
-        return Question(kind=kinds[0], branch=made.branch, board=made.board, player=player,
-                        operations=made.operations, text=f"Is this a win for {NAME[player]}?",
+        return Question(kind=kinds[0], asks=self.lesson.asks, branch=made.branch, board=made.board, player=player,
+                        operations=made.operations, text=self.lesson.text(player),
                         change=change, kinds=kinds, form=form)

@@ -8,13 +8,20 @@ from __future__ import annotations
 
 from typing import Collection, Iterable, Sequence
 
+from c4drake.game.board import NAME, YELLOW, other
 from c4drake.game.words import LINE_PHRASES, line_name, number_word, plural
 from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, ROW, SHOWN, Cell, VersionSpace
 
-# what each question type asks about
-KIND_WORDS = {"p1_count": "which yellow chips are needed", "p1_translation": "where the pattern may be placed",
-              "p2_actions": "which red chips matter", "either_actions": "which empty cells must stay empty",
-              "colour": "whether red wins the same way"}
+# what each question type asks about, for a pattern of {player}'s chips that {wins} for {player}
+KIND_WORDS = {"p1_count": "which {player} chips are needed", "p1_translation": "where the pattern may be placed",
+              "p2_actions": "which {opponent} chips matter", "either_actions": "which empty cells must stay empty",
+              "colour": "whether {opponent} {wins} the same way"}
+
+
+def kind_words(kind: str, player: int, asks: str) -> str:
+    """What a question type asks about, for a lesson about ``player``'s ``asks`` ("win"/"loss")."""
+    return KIND_WORDS[kind].format(player=NAME[player], opponent=NAME[other(player)],
+                                   wins="loses" if asks == "loss" else "wins")
 
 
 def cell_words(cells: Iterable[Cell], limit: int = 6) -> str:
@@ -59,43 +66,48 @@ def shape_name(cells: Sequence[tuple[int, int, str]]) -> str:
     return "pattern"
 
 
-def describe(cells: Sequence[tuple[int, int, str]], anchor: Cell, placement: int, winners: int) -> str:
+def describe(cells: Sequence[tuple[int, int, str]], anchor: Cell, placement: int, winners: int,
+             player: int = YELLOW, asks: str = "win") -> str:
     """A condition in words, e.g. "four yellow chips in a column, anywhere; red wins the same way".
 
     ``cells`` are relative to ``anchor`` (where the demonstration has them);
-    ``placement`` and ``winners`` are the hypothesis's T and W classes."""
+    ``placement`` and ``winners`` are the hypothesis's T and W classes; the chips are
+    ``player``'s and the pattern wins for them (``asks`` "win") or loses ("loss")."""
+    mine, theirs = NAME[player], NAME[other(player)]
     ar, ac = anchor
     own = [(dr, dc) for dr, dc, k in cells if k == "own"]
     oth = [(dr, dc) for dr, dc, k in cells if k == "other"]
     emp = [(dr, dc) for dr, dc, k in cells if k == "empty"]
     shape = line_shape(own) if not oth else None
     if shape:
-        what = f"{plural(len(own), 'yellow chip')} {shape}"
+        what = f"{plural(len(own), mine + ' chip')} {shape}"
     else:
-        what = (f"{number_word(len(own))} yellow and {number_word(len(oth))} red chip"
+        what = (f"{number_word(len(own))} {mine} and {number_word(len(oth))} {theirs} chip"
                 f"{'s' if len(own) + len(oth) > 1 else ''} in the pattern shown"
-                if oth else f"{number_word(len(own))} yellow chips in the pattern shown")
+                if oth else f"{number_word(len(own))} {mine} chips in the pattern shown")
     if emp:
         what += f", with {plural(len(emp), 'empty cell')} beside them"
     where = {ANY: "anywhere", SHOWN: f"only where shown (from row {ar}, column {ac})",
              ROW: f"anywhere along row {ar}", COLUMN: f"anywhere along column {ac}"}[placement]
-    who = "red wins the same way" if winners == BOTH else "only yellow wins this way"
+    verb = "loses" if asks == "loss" else "wins"
+    who = f"{theirs} {verb} the same way" if winners == BOTH else f"only {mine} {verb} this way"
     return f"{what}, {where}; {who}"
 
 
-def unconfirmed(vs: VersionSpace, open_empties: set[Cell], empties_asked: bool) -> list[str]:
+def unconfirmed(vs: VersionSpace, open_empties: set[Cell], empties_asked: bool, player: int = YELLOW,
+                asks: str = "win") -> list[str]:
     """What the questions did not settle: chips in doubt, placement, winners and, where
     empty cells were asked about (``empties_asked``), the ``open_empties`` still in doubt."""
     out = []
     for i, p in enumerate(vs.cells):
         if vs.bit_status(i) == "open":
-            colour = "yellow" if i < vs.ny else "red"
+            colour = NAME[player] if i < vs.n_own else NAME[other(player)]
             out.append(f"whether the {colour} chip at {cell_words([p])} matters")
     parts = vs.open_parts()
     if parts["T"]:
-        out.append(KIND_WORDS["p1_translation"])
+        out.append(kind_words("p1_translation", player, asks))
     if parts["W"]:
-        out.append(KIND_WORDS["colour"])
+        out.append(kind_words("colour", player, asks))
     if open_empties and empties_asked:
         out.append(f"whether the empty cells at {cell_words(open_empties)} must stay empty")
     return out
