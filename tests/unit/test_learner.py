@@ -197,7 +197,7 @@ def test_bad_demonstrations_and_answers_are_refused() -> None:
     learner = ConditionLearner(Board.from_text(["......."] * 5 + ["YYYY..."]))
     learner.next_question()
     with pytest.raises(ValueError, match="next_question"):
-        learner.answer(Question("colour", board_to_branch(Board()), Board(), 1, [], "", ""), True)
+        learner.answer(Question("colour", "win", board_to_branch(Board()), Board(), 1, (), "", ""), True)
 
 
 def test_removed_question_types_keep_the_most_specific_reading() -> None:
