@@ -65,7 +65,8 @@ def _teach(args: argparse.Namespace) -> int:
     rules, report = teach(teacher, budget=args.budget, log=log)
     rules.extra["learned_from"] = f"simulated teacher holding {args.truth.name}, seed {args.seed}"
     rules.save(args.out)
-    summary = {"conditions": [{"name": c["name"], "questions": c["questions"]} for c in report["conditions"]],
+    summary = {"conditions": [{"name": c["name"], "questions": c["questions"], "symmetry_questions": c["symmetry_questions"]}
+                              for c in report["conditions"]],
                "questions_total": report["questions_total"]}
     transcript = report.pop("transcript")
     if args.transcript:

@@ -27,7 +27,7 @@ ALL: tuple[str, ...] = ("p1_count", "p1_translation", "p2_actions", "either_acti
 ASKS = ("win", "loss")
 # the teaching transcript's names for the question types (a contract)
 TRANSCRIPT_TYPES = {"p1_count": "count", "p1_translation": "translation", "p2_actions": "other-player",
-                    "either_actions": "either-player", "colour": "colour"}
+                    "either_actions": "either-player", "colour": "colour", "symmetry": "symmetry"}
 Offset = tuple[int, int]
 
 
@@ -194,7 +194,12 @@ class QuestionMaker:
         return removed, turned
 
     def question(self, kinds: tuple[str, ...], made: Hypothetical, player: int, change: str, form: Form) -> Question:
-        """The question "is ``made``'s board a win for ``player``?", made by ``change``."""
-        return Question(kind=kinds[0], asks=self.lesson.asks, branch=made.branch, board=made.board, player=player,
-                        operations=made.operations, text=self.lesson.text(player),
-                        change=change, kinds=kinds, form=form)
+        """The question "is ``made``'s board a win (a loss) for ``player``?", made by ``change``."""
+        return question(self.lesson, kinds, made, player, change, form)
+
+
+def question(lesson: Lesson, kinds: tuple[str, ...], made: Hypothetical, player: int, change: str,
+             form: Form | None) -> Question:
+    """The question about ``made``'s board that ``lesson`` asks for ``player``."""
+    return Question(kind=kinds[0], asks=lesson.asks, branch=made.branch, board=made.board, player=player,
+                    operations=made.operations, text=lesson.text(player), change=change, kinds=kinds, form=form)

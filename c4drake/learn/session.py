@@ -11,12 +11,14 @@ from __future__ import annotations
 import time
 from typing import Any, Callable, NamedTuple, Sequence
 
-from c4drake.game.board import YELLOW, Board
+from c4drake.game.board import Board
 from c4drake.game.gametree import GameTree
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.game.words import unique_name
+from c4drake.learn.composer import Composer
 from c4drake.learn.learner import ConditionLearner
-from c4drake.learn.questions import ALL, Question
+from c4drake.learn.questions import ALL, Lesson, Question
+from c4drake.learn.symmetry import propose
 
 Oracle = Callable[[Board, int], bool]
 
@@ -40,21 +42,26 @@ class TeachResult(NamedTuple):
 def transcript_entry(demonstration: int, q: Question, answer: bool) -> dict[str, Any]:
     """One question as the teaching transcript keeps it (a contract: docs/gametree.md says how
     its operations, applied to the demonstration's branch, give its board)."""
-    return {"demonstration": demonstration, "board": q.board.to_text(), "player": q.player, "asks": "win",
+    return {"demonstration": demonstration, "board": q.board.to_text(), "player": q.player, "asks": q.asks,
             "answer": bool(answer), "type": q.type, "operations": [o.to_json() for o in q.operations]}
 
 
 def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
-          log: Callable[[str], None] | None = None, max_conditions: int = 12) -> TeachResult:
+          log: Callable[[str], None] | None = None, max_conditions: int = 12, symmetry: bool = True,
+          losses: bool = True) -> TeachResult:
     """A whole teaching session against ``teacher`` (see ``SimulatedTeacher``).
 
-    Pre-win questions, then for each demonstration the questions and the
-    stated-back check, then "is there another way to win?" until the teacher
-    says no. A condition the teacher rejects is dropped and demonstrated again.
-    Each report entry holds ``cpu_seconds``, the process CPU time that condition took
-    (its questions, answers and the stated-back check), so speed can be checked per condition;
-    ``report["transcript"]`` holds every demonstration and every question with the tree
-    operations that made its board.
+    Pre-win questions; then "Can you please show me a way to win?" and, for each
+    demonstration, the questions and the stated-back check, then "Is there another way
+    to win?" until the teacher says no; then the same for ways to lose (``losses``). A
+    condition the teacher rejects is dropped and demonstrated again; after each one it
+    confirms, the shape's symmetric images are proposed (``symmetry``,
+    :mod:`~c4drake.learn.symmetry`). Each report entry holds ``cpu_seconds``, the process
+    CPU time that condition took (its questions, answers and the stated-back check), and
+    ``symmetry_questions``; ``report["demonstrations"]`` counts the boards the teacher
+    showed, ``questions_total`` every question (symmetry questions too, the stated-back
+    checks not); ``report["transcript"]`` holds every demonstration and question with the
+    tree operations that made its board.
     """
     say = log or (lambda s: None)
     players = teacher.players()
@@ -63,51 +70,105 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
     say(f"Robot: Do players take turns?  Teacher: {'yes' if alternating else 'no'}")
     if players != 2 or not alternating:
         raise ValueError("I can only learn Connect Four variants: two players taking turns")
-    rows, cols = teacher.truth.rows, teacher.truth.columns
-    tree = GameTree(players, alternating, cols, rows)  # the model every demonstration is a branch of
-    conditions: list[Condition] = []
-    transcript: dict[str, list[dict[str, Any]]] = {"demonstrations": [], "questions": []}
-    report: dict[str, Any] = {"conditions": [], "questions_total": 0, "rejected": 0, "contradictions": 0,
-                              "transcript": transcript}
-    attempts = 0
-    while attempts < max_conditions:
-        attempts += 1
-        learned = RuleSet(conditions, rows, cols) if conditions else None
-        say("Robot: Can you please show me a way to win?" if not conditions else "Robot: Is there another way to win?")
-        demo = teacher.demonstrate(learned)
-        if demo is None:
-            say("Teacher: No, there is no other way to win.")
-            break
-        say("Teacher: (drops chips) I am done.\n" + "\n".join(demo.to_text()))
-        transcript["demonstrations"].append({"board": demo.to_text(), "winner": YELLOW, "kind": "win"})
+    session = _Session(teacher, GameTree(players, alternating, teacher.truth.columns, teacher.truth.rows),
+                       budget, question_types, say, symmetry)
+    for asks in ("win", "loss") if losses else ("win",):
+        while session.attempts < max_conditions and session.learn_one(asks):
+            pass
+    return TeachResult(RuleSet(session.conditions, session.rows, session.columns), session.report)
+
+
+class _Session:
+    """A teaching session's state: the game, what is learned, the report and the transcript."""
+
+    def __init__(self, teacher: Any, tree: GameTree, budget: int, types: Sequence[str],
+                 say: Callable[[str], None], symmetry: bool) -> None:
+        self.teacher, self.tree, self.budget, self.types, self.say = teacher, tree, budget, tuple(types), say
+        self.symmetry = symmetry
+        self.rows, self.columns = tree.rows, tree.columns
+        self.conditions: list[Condition] = []
+        self.attempts = 0
+        self.transcript: dict[str, list[dict[str, Any]]] = {"demonstrations": [], "questions": []}
+        self.report: dict[str, Any] = {"conditions": [], "questions_total": 0, "rejected": 0, "contradictions": 0,
+                                       "demonstrations": 0, "transcript": self.transcript}
+
+    def known(self) -> RuleSet | None:
+        return RuleSet(self.conditions, self.rows, self.columns) if self.conditions else None
+
+    def learn_one(self, asks: str) -> bool:
+        """One demonstration and its questions; False when the teacher has no other way."""
+        self.attempts += 1
+        way = "lose" if asks == "loss" else "win"
+        known = [c for c in self.conditions if c.is_loss == (asks == "loss")]
+        opening = "Is there another way" if known else "Can you please show me a way" if asks == "win" else "Is there a way"
+        self.say(f"Robot: {opening} to {way}?")
+        shown = self.teacher.show(self.known(), asks)
+        if shown is None:
+            self.say(f"Teacher: No, there is no {'other ' if known else ''}way to {way}.")
+            return False
+        demo, lesson = shown.board, shown.lesson
+        self.say("Teacher: (drops chips) I am done.\n" + "\n".join(demo.to_text()))
+        index = len(self.transcript["demonstrations"])
+        winner = lesson.player if asks == "win" else lesson.opponent
+        self.transcript["demonstrations"].append({"board": demo.to_text(), "winner": winner, "player": lesson.player,
+                                                  "kind": asks})
+        self.report["demonstrations"] += 1
         started = time.process_time()
-        learner = ConditionLearner(demo, learned, budget, question_types, tree=tree)
+        learner = ConditionLearner(demo, self.known(), self.budget, self.types, tree=self.tree, lesson=lesson)
         while (q := learner.next_question()) is not None:
-            ans = teacher.is_win(q.board, q.player)
-            transcript["questions"].append(transcript_entry(len(transcript["demonstrations"]) - 1, q, ans))
-            say(f"Robot: Question {len(learner.history) + 1} [{'+'.join(q.kinds)}]: {q.change}. {q.text}\n"
-                f"       calls: {', '.join(q.calls)}\n" + "\n".join("       " + ln for ln in q.board.to_text())
-                + f"\nTeacher: {'yes' if ans else 'no'}")
-            learner.answer(q, ans)
+            learner.answer(q, self.ask(index, q))
         cond = learner.result()
         example = learner.example_board()
-        say(f"Robot: I think I've got it: {learner.describe()}. For example:\n" + "\n".join(example.to_text()))
+        self.say(f"Robot: I think I've got it: {learner.describe()}. For example:\n" + "\n".join(example.to_text()))
         unsure = learner.unconfirmed()
         if unsure:
-            say("Robot: I could not check " + "; ".join(unsure) + ".")
-        ok = teacher.confirm(cond, example)
-        say(f"Robot: Is that right?  Teacher: {'yes' if ok else 'no'}")
-        report["contradictions"] += learner.contradictions
+            self.say("Robot: I could not check " + "; ".join(unsure) + ".")
+        ok = self.teacher.confirm(cond, example)
+        self.say(f"Robot: Is that right?  Teacher: {'yes' if ok else 'no'}")
+        self.report["contradictions"] += learner.contradictions
         entry = {"name": cond.name, "questions": len(learner.history), "description": learner.describe(),
-                 "confirmed": ok, "unconfirmed": unsure,
+                 "confirmed": ok, "unconfirmed": unsure, "symmetry_questions": 0,
                  "cpu_seconds": round(time.process_time() - started, 4)}
-        report["questions_total"] += len(learner.history)
+        self.report["questions_total"] += len(learner.history)
         if not ok:
-            report["rejected"] += 1
-            report.setdefault("rejected_conditions", []).append(entry)
-            continue
-        cond.name = unique_name(cond.name, {c.name for c in conditions})
+            self.report["rejected"] += 1
+            self.report.setdefault("rejected_conditions", []).append(entry)
+            return True
+        self.add(cond, entry)
+        if self.symmetry:
+            self.propose_images(cond, lesson, learner, index, entry)
+        return True
+
+    def ask(self, index: int, q: Question) -> bool:
+        """The teacher's answer to one question, noted in the transcript and the log."""
+        ans = self.teacher.answer(q.board, q.player, q.asks)
+        self.transcript["questions"].append(transcript_entry(index, q, ans))
+        self.say(f"Robot: Question [{'+'.join(q.kinds)}]: {q.change}. {q.text}\n"
+                 f"       calls: {', '.join(q.calls)}\n" + "\n".join("       " + ln for ln in q.board.to_text())
+                 + f"\nTeacher: {'yes' if ans else 'no'}")
+        return ans
+
+    def add(self, cond: Condition, entry: dict[str, Any]) -> None:
+        cond.name = unique_name(cond.name, {c.name for c in self.conditions})
         entry["name"] = cond.name
-        conditions.append(cond)
-        report["conditions"].append(entry)
-    return TeachResult(RuleSet(conditions, rows, cols), report)
+        self.conditions.append(cond)
+        self.report["conditions"].append(entry)
+
+    def propose_images(self, cond: Condition, lesson: Lesson, learner: ConditionLearner, index: int,
+                       entry: dict[str, Any]) -> None:
+        """The confirmed shape's symmetric images; each one the teacher confirms is a condition."""
+        def composer_for(rules: RuleSet) -> Composer:
+            return Composer(learner.demo, learner.demo_branch, rules, lesson.asks)
+
+        found = propose(cond, lesson, learner.demo, composer_for, RuleSet(self.conditions, self.rows, self.columns),
+                        lambda q: self.ask(index, q))
+        entry["symmetry_questions"] = len(found.asked)
+        self.report["questions_total"] += len(found.asked)
+        for image, example in zip(found.found, found.examples):
+            self.say(f"Robot: So {image.extra['description']} too, as on this board?")
+            ok = self.teacher.confirm(image, example)
+            self.say(f"Teacher: {'yes' if ok else 'no'}")
+            if ok:
+                self.add(image, {"name": image.name, "questions": 0, "symmetry_questions": 0, "confirmed": True,
+                                 "description": image.extra["description"], "from_symmetry": cond.name,
+                                 "unconfirmed": [], "cpu_seconds": 0.0})

@@ -7,7 +7,15 @@ import numpy as np
 import pytest
 
 from c4drake.game.board import RED, YELLOW, Board, other
-from c4drake.game.gametree import Branch, GameTree, GameTreeError, Step, board_to_branch, branch_to_board, is_legal_position
+from c4drake.game.gametree import (
+    Branch,
+    GameTree,
+    GameTreeError,
+    Step,
+    board_to_branch,
+    branch_to_board,
+    is_legal_position,
+)
 from c4drake.game.operations import add_action, remove_action, translate
 from c4drake.game.rules import standard
 

@@ -12,17 +12,18 @@ import sys
 from statistics import mean
 
 import pytest
+from support import replay_transcript
 
 from c4drake.experiments.agreement import agreement
 from c4drake.experiments.variants import random_pattern
 from c4drake.game.board import RED, YELLOW, Board
 from c4drake.game.gametree import GameTreeError, board_to_branch, branch_to_board, is_legal_position
-from c4drake.game.operations import apply_operations, parse_operations
+from c4drake.game.operations import apply_operations
 from c4drake.game.rules import Condition, RuleSet, standard
 from c4drake.learn.composer import Composer
 from c4drake.learn.empties import EmptyCells
 from c4drake.learn.learner import ConditionLearner
-from c4drake.learn.questions import ALL, TRANSCRIPT_TYPES, Question
+from c4drake.learn.questions import ALL, Question
 from c4drake.learn.session import learn_condition, teach
 from c4drake.learn.teacher import SimulatedTeacher, same_meaning
 
@@ -39,19 +40,6 @@ VARIANTS = {
     "only yellow wins": RuleSet([Condition("y-diag3", ((0, 0, "own"), (1, 1, "own"), (2, 2, "own")), "any", (YELLOW,))]),
     "shown, with a red chip": RuleSet([Condition("yr", ((0, 0, "own"), (0, 1, "other"), (1, 0, "own")), ((0, 2),))]),
 }
-
-
-def replay_transcript(transcript: dict) -> set[str]:
-    """Every question's operations, applied to its demonstration's branch as `c4drake tree apply`
-    does, give exactly its board; returns the kinds of operation used."""
-    kinds = set()
-    for q in transcript["questions"]:
-        demo = Board.from_text(transcript["demonstrations"][q["demonstration"]]["board"])
-        ops = parse_operations(q["operations"])
-        assert branch_to_board(apply_operations(board_to_branch(demo, pad=True), ops)).to_text() == q["board"], q
-        assert q["asks"] == "win" and q["type"] in TRANSCRIPT_TYPES.values() and isinstance(q["answer"], bool)
-        kinds |= {o.kind for o in ops}
-    return kinds
 
 
 def _learn(truth: RuleSet, seed: int = 0, **kw) -> tuple[RuleSet, dict]:
@@ -77,7 +65,8 @@ def test_standard_conditions_are_learned_exactly(standard_alone) -> None:
 
 
 def test_standard_conditions_need_few_questions(standard_alone) -> None:
-    counts = {name: [r["questions_total"] for _, r in runs] for name, runs in standard_alone.items()}
+    # the learner's own questions per condition (the symmetry questions after it are counted apart)
+    counts = {name: [r["conditions"][0]["questions"] for _, r in runs] for name, runs in standard_alone.items()}
     assert all(n <= 11 for ns in counts.values() for n in ns), counts
     assert mean(n for ns in counts.values() for n in ns) <= 7.0, counts
     for runs in standard_alone.values():
@@ -90,7 +79,7 @@ def test_whole_standard_game_is_taught_in_one_session() -> None:
     learned, report = _learn(standard())
     assert [c["name"] for c in report["conditions"]] == ["row", "column", "diagonal", "anti-diagonal"]
     assert all(c["questions"] <= 11 and c["confirmed"] for c in report["conditions"])
-    assert report["questions_total"] == sum(c["questions"] for c in report["conditions"])
+    assert report["questions_total"] == sum(c["questions"] + c["symmetry_questions"] for c in report["conditions"])
     assert agreement(standard(), learned, boards=10000, games=300, seed=2).ok
 
 
@@ -258,7 +247,7 @@ def test_teach_command_writes_rules_and_report(tmp_path) -> None:
     assert "Is this a win for" in run.stdout and "Teacher: no" in run.stdout
     report = json.loads(rep.read_text())
     assert [set(c) >= {"name", "questions"} for c in report["conditions"]] == [True, True]
-    assert report["questions_total"] == sum(c["questions"] for c in report["conditions"])
+    assert report["questions_total"] == sum(c["questions"] + c["symmetry_questions"] for c in report["conditions"])
     assert agreement(RuleSet.load(truth), RuleSet.load(out), boards=3000, games=50).ok
     bad = subprocess.run([sys.executable, "-m", "c4drake.cli", "teach", "--truth", str(truth), "--out", str(out),
                           "--noise", "0.7"], capture_output=True, text=True)

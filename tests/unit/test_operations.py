@@ -10,8 +10,15 @@ import pytest
 
 from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.game.gametree import Branch, GameTree, GameTreeError, board_to_branch, branch_to_board
-from c4drake.game.operations import (Operation, add_action, apply_operations, op, parse_operations, remove_action,
-                                     translate)
+from c4drake.game.operations import (
+    Operation,
+    add_action,
+    apply_operations,
+    op,
+    parse_operations,
+    remove_action,
+    translate,
+)
 
 
 def known_columns(branch: Branch) -> list[list[int]]:
