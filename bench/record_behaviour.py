@@ -28,7 +28,7 @@ from learner import families  # noqa: E402  (bench/learner.py: the families the 
 from c4drake.game.board import Board, other  # noqa: E402
 from c4drake.game.rules import RuleSet, standard  # noqa: E402
 from c4drake.learn.session import teach  # noqa: E402
-from c4drake.learn.teacher import SimulatedTeacher  # noqa: E402
+from c4drake.learn.teacher import Demonstration, SimulatedTeacher  # noqa: E402
 from c4drake.search.engine import Engine  # noqa: E402
 
 FIXED_LEVELS = ("paper", 1, 2, 3, 4)
@@ -41,14 +41,14 @@ class RecordingTeacher(SimulatedTeacher):
         super().__init__(truth, seed=seed)
         self.log: list[Any] = []
 
-    def demonstrate(self, learned: RuleSet | None) -> Board | None:
-        board = super().demonstrate(learned)
-        self.log.append(["demonstrate", None if board is None else board.to_text()])
-        return board
+    def show(self, learned: RuleSet | None, asks: str = "win") -> Demonstration | None:
+        shown = super().show(learned, asks)
+        self.log.append(["demonstrate", None if shown is None else shown.board.to_text()])
+        return shown
 
-    def is_win(self, board: Board, player: int = 1) -> bool:
-        answer = super().is_win(board, player)
-        self.log.append(["question", board.to_text(), player, answer])
+    def answer(self, board: Board, player: int, asks: str) -> bool:
+        answer = super().answer(board, player, asks)
+        self.log.append(["question", board.to_text(), player, answer] + ([] if asks == "win" else [asks]))
         return answer
 
     def confirm(self, condition: Any, example_board: Board) -> bool:

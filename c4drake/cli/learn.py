@@ -24,7 +24,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--truth", required=True, type=Path, help="the teacher's true rules file")
     p.add_argument("--out", required=True, type=Path, help="where to write the learned rules file")
     p.add_argument("--seed", type=seed, default=0, help="teacher's random seed (default 0)")
-    p.add_argument("--budget", type=positive_int, default=15, help="most questions per condition (default 15)")
+    p.add_argument("--budget", type=positive_int, default=None,
+                   help="most questions per condition (default 15, and 20 once place questions open)")
     p.add_argument("--noise", type=teacher_noise, default=0.0, help="chance the teacher answers a question wrongly")
     p.add_argument("--report", type=Path, help="write a JSON report of the session here")
     p.add_argument("--transcript", type=Path, metavar="T.json",
@@ -62,7 +63,8 @@ def _teach(args: argparse.Namespace) -> int:
     truth = RuleSet.load(args.truth)
     teacher = SimulatedTeacher(truth, seed=args.seed, noise=args.noise)
     log = None if args.quiet else (lambda line: print(line, flush=True))
-    rules, report = teach(teacher, budget=args.budget, log=log)
+    budget = args.budget or 15
+    rules, report = teach(teacher, budget=budget, log=log, place_budget=args.budget or 20)
     rules.extra["learned_from"] = f"simulated teacher holding {args.truth.name}, seed {args.seed}"
     rules.save(args.out)
     summary = {"conditions": [{"name": c["name"], "questions": c["questions"], "symmetry_questions": c["symmetry_questions"]}

@@ -191,6 +191,13 @@ class VersionSpace:
             M = np.where(ok, M, 0)
         return M
 
+    def offsets_matching(self, board: Board, player: int, s: int, empty: list[Cell]) -> set[tuple[int, int]]:
+        """The offsets (from the demonstration's placement) at which the chips ``s`` hold what
+        they need for ``player`` on ``board``, with the cells ``empty`` empty."""
+        M = self._match_masks(board, player, empty)
+        ii, jj = np.nonzero((int(s) & ~M) == 0)
+        return {(int(i) - (self.rows - 1), int(j) - (self.columns - 1)) for i, j in zip(ii, jj)}
+
     def _subsets_of_any(self, masks: np.ndarray) -> np.ndarray:
         y = np.zeros(self.S.shape, dtype=bool)
         for m in np.unique(masks[(masks & self.own_mask) != 0]):

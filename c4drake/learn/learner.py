@@ -52,7 +52,8 @@ from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import ANY, BOTH, ROW, SHOWN, Cell, VersionSpace
 from c4drake.learn.plain import PlainQuestions
 from c4drake.learn.questions import ALL, Candidate, Lesson, Question
-from c4drake.learn.wording import describe, shape_name, unconfirmed
+from c4drake.learn.revision import Revision, place_anchors
+from c4drake.learn.wording import describe, place_words, shape_name, unconfirmed
 
 
 @dataclass(frozen=True)
@@ -80,9 +81,10 @@ class ConditionLearner:
 
     def __init__(self, demo: Board, known: RuleSet | None = None, budget: int = 15,
                  question_types: Sequence[str] = ALL, tree: GameTree | None = None,
-                 lesson: Lesson = Lesson()) -> None:
+                 lesson: Lesson = Lesson(), place_budget: int | None = 20) -> None:
         """``tree``: the game the pre-win answers set up (default: two players taking turns on
-        ``demo``'s board); the demonstration becomes a branch of it."""
+        ``demo``'s board); the demonstration becomes a branch of it. ``place_budget``: the
+        budget once place questions open (None: keep ``budget``)."""
         unknown = [t for t in question_types if t not in ALL]
         if unknown:
             raise ValueError(f"unknown question type {unknown[0]!r} (choose from {', '.join(ALL)})")
@@ -118,6 +120,7 @@ class ConditionLearner:
         self._contradicted = 0
         self._reask: Question | None = None
         self._pending: Question | None = None
+        self.revision = Revision(self, place_budget)
 
     @property
     def contradictions(self) -> int:
@@ -131,6 +134,9 @@ class ConditionLearner:
             return self._pending
         if len(self.history) >= self.budget:
             return None
+        if (revised := self.revision.next_question()) is not None:
+            self._pending = revised
+            return revised
         cands = self._candidates()
         if not cands and self._reask is not None:
             self._reask = None
@@ -160,6 +166,8 @@ class ConditionLearner:
         self._pending = None
         yes = bool(yes)
         self.history.append((question, yes))
+        if self.revision.answered(question, yes):
+            return
         before = self.vs.min_miss()
         self.answers.add(question, yes)
         reasked = self._reask is not None
@@ -172,9 +180,24 @@ class ConditionLearner:
             self._contradicted += 1
             self._reask = question
 
+    def reject(self) -> bool:
+        """The person said the rule stated back is wrong: the next questions look for the wrong
+        part (see ``revision``); False when nothing is left to try."""
+        return self.revision.reject()
+
+    @property
+    def wants_another_place(self) -> bool:
+        """Whether the robot would like to see the pattern somewhere else where it counts."""
+        return self.revision.wants_place
+
+    def shown_elsewhere(self, board: Board) -> bool:
+        """The person's answer to "Can you show me the same win somewhere else?"."""
+        return self.revision.shown_elsewhere(board)
+
     # -- results ----------------------------------------------------------------------------
     def _reading(self) -> Reading:
         t, w, s = self.vs.pick(general=False)
+        s = self.revision.chip_set()
         chips = [(p, "own" if i < len(self.own) else "other")
                  for i, p in enumerate(self.vs.cells) if (s >> i) & 1]
         empties = sorted(self.empties.required | self.empties.open)
@@ -197,6 +220,8 @@ class ConditionLearner:
             anchors = tuple((ar, c) for c in range(self.columns))
         else:
             anchors = tuple((r, ac) for r in range(self.rows))
+        if (place := self.revision.place()) is not None:
+            anchors = place_anchors(place, reading.anchor, *self.revision.offset_ranges())
         players = (YELLOW, RED) if reading.winners == BOTH else (self.lesson.player,)
         extra = {"description": self.describe(), "questions": len(self.history),
                  "learned_from": self.demo.to_text()}
@@ -207,11 +232,23 @@ class ConditionLearner:
     def describe(self) -> str:
         """The condition in words, e.g. "four yellow chips in a column, anywhere; red wins the same way"."""
         reading = self._reading()
-        return describe(reading.cells, reading.anchor, reading.placement, reading.winners, self.lesson.player,
-                        self.lesson.asks)
+        words = describe(reading.cells, reading.anchor, reading.placement, reading.winners, self.lesson.player,
+                         self.lesson.asks)
+        if (place := self.revision.place()) is not None:
+            what, _, rest = words.partition(", ")
+            _, _, who = rest.rpartition("; ")
+            rows, cols = self.revision.offset_ranges()
+            ar, ac = reading.anchor
+            where = place_words([ar + r for r in place.rows], [ac + c for c in place.columns],
+                                [ar + r for r in rows], [ac + c for c in cols])
+            words = f"{what}, {where}; {who}"
+        return words
 
     def example_board(self) -> Board:
-        """A legal board that the learned condition decides as shown (the pattern where shown)."""
+        """A legal board that the learned condition decides as shown: the pattern where the
+        reading allows it and no answer has tried it yet (``revision``), else where shown."""
+        if (far := self.revision.example()) is not None:
+            return far
         reading = self._reading()
         ar, ac = reading.anchor
         assign = {(ar + dr, ac + dc): {"own": self.lesson.player, "other": self.lesson.opponent, "empty": EMPTY}[kind]
@@ -224,7 +261,10 @@ class ConditionLearner:
 
     def unconfirmed(self) -> list[str]:
         """What the questions did not settle (the most specific reading was kept)."""
-        return unconfirmed(self.vs, self.empties.open, self.empties.asked, self.lesson.player, self.lesson.asks)
+        out = unconfirmed(self.vs, self.empties.open, self.empties.asked, self.lesson.player, self.lesson.asks)
+        if self.revision.places is not None and not self.revision.places.settled():
+            out.append("exactly where the pattern counts")
+        return out
 
 
 __all__ = ["ConditionLearner"]

@@ -48,14 +48,17 @@ def transcript_entry(demonstration: int, q: Question, answer: bool) -> dict[str,
 
 def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
           log: Callable[[str], None] | None = None, max_conditions: int = 12, symmetry: bool = True,
-          losses: bool = True) -> TeachResult:
+          losses: bool = True, place_budget: int | None = 20) -> TeachResult:
     """A whole teaching session against ``teacher`` (see ``SimulatedTeacher``).
 
     Pre-win questions; then "Can you please show me a way to win?" and, for each
     demonstration, the questions and the stated-back check, then "Is there another way
     to win?" until the teacher says no; then the same for ways to lose (``losses``). A
-    condition the teacher rejects is dropped and demonstrated again; after each one it
-    confirms, the shape's symmetric images are proposed (``symmetry``,
+    "no" to the rule stated back leads the robot to look for the part that is wrong and
+    revise only it (:mod:`~c4drake.learn.revision`; once place questions open, the
+    condition's budget grows to ``place_budget``); a condition ends with the rule the
+    teacher confirmed or, when the budget is spent, the most likely reading. After each
+    confirmed one, the shape's symmetric images are proposed (``symmetry``,
     :mod:`~c4drake.learn.symmetry`). Each report entry holds ``cpu_seconds``, the process
     CPU time that condition took (its questions, answers and the stated-back check), and
     ``symmetry_questions``; ``report["demonstrations"]`` counts the boards the teacher
@@ -71,7 +74,7 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
     if players != 2 or not alternating:
         raise ValueError("I can only learn Connect Four variants: two players taking turns")
     session = _Session(teacher, GameTree(players, alternating, teacher.truth.columns, teacher.truth.rows),
-                       budget, question_types, say, symmetry)
+                       budget, question_types, say, symmetry, place_budget)
     for asks in ("win", "loss") if losses else ("win",):
         while session.attempts < max_conditions and session.learn_one(asks):
             pass
@@ -82,9 +85,9 @@ class _Session:
     """A teaching session's state: the game, what is learned, the report and the transcript."""
 
     def __init__(self, teacher: Any, tree: GameTree, budget: int, types: Sequence[str],
-                 say: Callable[[str], None], symmetry: bool) -> None:
+                 say: Callable[[str], None], symmetry: bool, place_budget: int | None) -> None:
         self.teacher, self.tree, self.budget, self.types, self.say = teacher, tree, budget, tuple(types), say
-        self.symmetry = symmetry
+        self.symmetry, self.place_budget = symmetry, place_budget
         self.rows, self.columns = tree.rows, tree.columns
         self.conditions: list[Condition] = []
         self.attempts = 0
@@ -114,30 +117,56 @@ class _Session:
                                                   "kind": asks})
         self.report["demonstrations"] += 1
         started = time.process_time()
-        learner = ConditionLearner(demo, self.known(), self.budget, self.types, tree=self.tree, lesson=lesson)
-        while (q := learner.next_question()) is not None:
-            learner.answer(q, self.ask(index, q))
-        cond = learner.result()
-        example = learner.example_board()
-        self.say(f"Robot: I think I've got it: {learner.describe()}. For example:\n" + "\n".join(example.to_text()))
+        learner = ConditionLearner(demo, self.known(), self.budget, self.types, tree=self.tree, lesson=lesson,
+                                   place_budget=self.place_budget)
+        rejections = 0
+        while True:
+            while (q := learner.next_question()) is not None:
+                learner.answer(q, self.ask(index, q))
+                if learner.wants_another_place:
+                    self.show_elsewhere(learner, lesson)
+            cond = learner.result()
+            example = learner.example_board()
+            self.say(f"Robot: I think I've got it: {learner.describe()}. For example:\n"
+                     + "\n".join(example.to_text()))
+            ok = self.teacher.confirm(cond, example)
+            self.say(f"Robot: Is that right?  Teacher: {'yes' if ok else 'no'}")
+            if ok:
+                break
+            rejections += 1  # a "no" leads somewhere: the robot looks for the wrong part
+            if not learner.reject():
+                break
         unsure = learner.unconfirmed()
+        if not ok:
+            unsure.append("what is wrong with this rule: you said it is not right, and my questions ran out")
         if unsure:
             self.say("Robot: I could not check " + "; ".join(unsure) + ".")
-        ok = self.teacher.confirm(cond, example)
-        self.say(f"Robot: Is that right?  Teacher: {'yes' if ok else 'no'}")
         self.report["contradictions"] += learner.contradictions
+        self.report["rejected"] += rejections
         entry = {"name": cond.name, "questions": len(learner.history), "description": learner.describe(),
-                 "confirmed": ok, "unconfirmed": unsure, "symmetry_questions": 0,
+                 "confirmed": ok, "unconfirmed": unsure, "symmetry_questions": 0, "revisions": rejections,
                  "cpu_seconds": round(time.process_time() - started, 4)}
         self.report["questions_total"] += len(learner.history)
-        if not ok:
-            self.report["rejected"] += 1
-            self.report.setdefault("rejected_conditions", []).append(entry)
-            return True
-        self.add(cond, entry)
-        if self.symmetry:
+        self.add(cond, entry)  # even unconfirmed, the most likely reading is kept (never nothing)
+        if ok and self.symmetry:
             self.propose_images(cond, lesson, learner, index, entry)
         return True
+
+    def show_elsewhere(self, learner: ConditionLearner, lesson: Lesson) -> None:
+        """"Can you show me the same win somewhere else?": a further demonstration, counted as one."""
+        way = "lose" if lesson.asks == "loss" else "win"
+        self.say(f"Robot: Can you show me the same way to {way} somewhere else?")
+        board = self.teacher.show_elsewhere(learner.revision.seen_cells())
+        if board is None:
+            self.say("Teacher: No, there is no other place.")
+            learner.revision.wants_place = False
+            return
+        self.say("Teacher: (drops chips) I am done.\n" + "\n".join(board.to_text()))
+        self.report["demonstrations"] += 1
+        self.transcript["demonstrations"].append({"board": board.to_text(), "player": lesson.player,
+                                                  "winner": lesson.player if lesson.asks == "win" else lesson.opponent,
+                                                  "kind": lesson.asks, "elsewhere": True})
+        learner.shown_elsewhere(board)
 
     def ask(self, index: int, q: Question) -> bool:
         """The teacher's answer to one question, noted in the transcript and the log."""

@@ -85,6 +85,7 @@ class SimulatedTeacher:
         self.rng = random.Random(seed)
         self.asked = 0
         self.flipped = 0
+        self.shown: tuple[Condition, Lesson] | None = None  # the condition of the last demonstration
 
     # -- pre-win questions ---------------------------------------------------
     def players(self) -> int:
@@ -141,8 +142,25 @@ class SimulatedTeacher:
             best = next((b for b in boards if nothing_else(b)), None)
             if best is None:
                 best = next((b for b in boards if opponent_quiet(b)), boards[0])
+            self.shown = (cond, lesson)
             return Demonstration(best, lesson)
         return None
+
+    def show_elsewhere(self, seen: list[frozenset[tuple[int, int]]]) -> Board | None:
+        """"Can you show me the same win somewhere else?": the condition last shown, at a
+        placement chosen uniformly among those whose own chips are not on a ``seen`` cell set;
+        None when there is no other place."""
+        if self.shown is None:
+            return None
+        cond, lesson = self.shown
+        rows, cols = self.truth.rows, self.truth.columns
+        options = []
+        for pl in cond.placements(rows, cols):
+            own = frozenset((pl.anchor[0] + dr, pl.anchor[1] + dc) for dr, dc, k in cond.cells if k == "own")
+            board = clean_demonstration(cond, pl, rows, cols, lesson.player) if own not in seen else None
+            if board is not None:
+                options.append(board)
+        return self.rng.choice(options) if options else None
 
     def demonstrate(self, learned: RuleSet | None) -> Board | None:
         """The board of the next way to win shown (``show``), or None when there is no other."""

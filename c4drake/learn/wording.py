@@ -111,3 +111,30 @@ def unconfirmed(vs: VersionSpace, open_empties: set[Cell], empties_asked: bool, 
     if open_empties and empties_asked:
         out.append(f"whether the empty cells at {cell_words(open_empties)} must stay empty")
     return out
+
+
+def spans(values: Sequence[int]) -> str:
+    """'2 to 4', '0 to 1 and 5 to 6', '3'."""
+    ordered = sorted(values)
+    runs: list[list[int]] = []
+    for v in ordered:
+        if runs and v == runs[-1][-1] + 1:
+            runs[-1].append(v)
+        else:
+            runs.append([v])
+    return " and ".join(str(r[0]) if len(r) == 1 else f"{r[0]} to {r[-1]}" for r in runs)
+
+
+def place_words(rows: Collection[int], columns: Collection[int], all_rows: Collection[int],
+                all_columns: Collection[int]) -> str:
+    """Where a pattern counts, by the rows and columns its anchor may take: 'anywhere in columns
+    2 to 4', 'anywhere in rows 0 to 2', 'in rows 3 to 5 of columns 0 to 1 and 5 to 6'."""
+    r_all, c_all = set(rows) == set(all_rows), set(columns) == set(all_columns)
+    if r_all and c_all:
+        return "anywhere"
+    if r_all:
+        return f"anywhere in {'column' if len(columns) == 1 else 'columns'} {spans(columns)}"
+    if c_all:
+        return f"anywhere in {'row' if len(rows) == 1 else 'rows'} {spans(rows)}"
+    return (f"in {'row' if len(rows) == 1 else 'rows'} {spans(rows)} of "
+            f"{'column' if len(columns) == 1 else 'columns'} {spans(columns)}")

@@ -1,0 +1,136 @@
+"""Where a pattern counts: sets of rows times sets of columns, learned when the simple readings fail.
+
+The version space (:mod:`~c4drake.learn.hypotheses`) knows four readings of
+where a pattern may be placed: only where shown, along its row, along its
+column, anywhere. House rules often say more ("only in the three middle
+columns", "anywhere but the bottom row", "in the two leftmost or the two
+rightmost columns"). A *place* here is a set of rows times a set of columns for
+the pattern's anchor, each set a union of at most two contiguous ranges; the
+four readings are the simplest of them. Offsets are counted from the
+demonstration's placement, so (0, 0) is always allowed.
+
+Answers given while only the four readings were known may have been read
+wrongly (a "no" that came from the place may have been blamed on a chip), so
+the place space holds pairs: which demonstrated chips matter (the chip sets
+still nearly consistent with the answers) and the place, weighted by how
+plausible the chips are and how simple the place is (simplest first). Every
+answer is evidence for both; the simplest pair the answers allow is the
+reading.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+Offset = tuple[int, int]
+# prior weight of a place by how many ranges its row set and its column set need beyond the
+# simplest readings (all values, or the demonstration's own): simplest first
+COMPLEXITY_WEIGHT = (1.0, 0.03, 0.001)
+
+
+def range_sets(values: range) -> list[frozenset[int]]:
+    """Every subset of ``values`` that contains 0 and is a union of at most two contiguous
+    ranges (one value, a range, all, all but a range, the two ends ...)."""
+    vals = list(values)
+    n = len(vals)
+    out: set[frozenset[int]] = set()
+    for a in range(n):
+        for b in range(a, n):
+            one = frozenset(vals[a:b + 1])
+            out.add(one)
+            for c in range(b + 2, n):
+                for d in range(c, n):
+                    out.add(one | frozenset(vals[c:d + 1]))
+    return sorted((s for s in out if 0 in s), key=lambda s: (len(s), sorted(s)))
+
+
+def complexity(s: frozenset[int], values: range) -> int:
+    """0 for all values or the demonstration's own, else the number of ranges (1 or 2)."""
+    if s == frozenset(values) or s == frozenset({0}):
+        return 0
+    ordered = sorted(s)
+    return 1 + sum(1 for a, b in zip(ordered, ordered[1:]) if b != a + 1)
+
+
+@dataclass(frozen=True)
+class Place:
+    """Rows and columns (as offsets from the demonstration's placement) the anchor may take."""
+
+    rows: frozenset[int]
+    columns: frozenset[int]
+
+    def allows(self, offset: Offset) -> bool:
+        return offset[0] in self.rows and offset[1] in self.columns
+
+    @property
+    def size(self) -> int:
+        return len(self.rows) * len(self.columns)
+
+
+class PlaceSpace:
+    """Pairs (chip set, place) for a pattern whose placements keep it on the board at offsets
+    ``row_offsets`` x ``column_offsets``, with mismatch counts against the answers.
+
+    ``chip_sets`` are the candidate sets of demonstrated chips that matter (bitmasks, as in
+    the version space) with their prior weights; ``where(s, board)`` gives the offsets at
+    which chip set ``s`` stands on a board (the board's own question, asked of each set).
+    """
+
+    def __init__(self, row_offsets: range, column_offsets: range, chip_sets: list[int],
+                 chip_weights: list[float]) -> None:
+        self.row_offsets, self.column_offsets = row_offsets, column_offsets
+        rows, cols = range_sets(row_offsets), range_sets(column_offsets)
+        self.places = [Place(r, c) for r in rows for c in cols]
+        self.offsets = [(r, c) for r in row_offsets for c in column_offsets]
+        self.index = {o: i for i, o in enumerate(self.offsets)}
+        # allows[p, o]: place p allows offset o
+        self.allows = np.array([[p.allows(o) for o in self.offsets] for p in self.places], dtype=bool)
+        place_weight = np.array([COMPLEXITY_WEIGHT[min(2, complexity(p.rows, row_offsets))]
+                                 * COMPLEXITY_WEIGHT[min(2, complexity(p.columns, column_offsets))]
+                                 for p in self.places])
+        self.chip_sets = list(chip_sets)
+        self.weight = np.array(chip_weights)[:, None] * place_weight[None, :]
+        self.miss = np.zeros(self.weight.shape, dtype=np.int32)
+        self.seen: set[Offset] = {(0, 0)}  # placements a board has shown, the demonstration's first
+
+    def _allowing(self, found: list[set[Offset]]) -> np.ndarray:
+        """[s, p]: whether place p allows an offset where chip set s stands (``found[s]``)."""
+        out = np.zeros(self.weight.shape, dtype=bool)
+        for k, offsets in enumerate(found):
+            idx = [self.index[o] for o in offsets if o in self.index]
+            if idx:
+                out[k] = self.allows[:, idx].any(axis=1)
+        return out
+
+    def record(self, where: Callable[[int], set[Offset]], yes: bool, shown: set[Offset]) -> None:
+        """A board was (``yes``) or was not a win; ``where(s)``: the offsets at which chip set s
+        stands on it; ``shown``: where it shows the pattern as the robot reads it now."""
+        found = [where(s) for s in self.chip_sets]
+        self.seen |= shown
+        self.miss += (self._allowing(found) != yes)
+
+    @property
+    def alive(self) -> np.ndarray:
+        return self.miss == self.miss.min()
+
+    def reading(self) -> tuple[int, Place]:
+        """The chip set and place with the fewest mismatches: the most plausible, then the
+        simplest, then the one that allows fewest placements."""
+        ks, ps = np.nonzero(self.alive)
+        best = max(range(len(ks)), key=lambda i: (self.weight[ks[i], ps[i]], -self.places[ps[i]].size))
+        return self.chip_sets[ks[best]], self.places[ps[best]]
+
+    def settled(self) -> bool:
+        """Whether every pair still standing has the same chips and allows the same placements."""
+        ks, ps = np.nonzero(self.alive)
+        return len(set(ks)) == 1 and len({(self.places[p].rows, self.places[p].columns) for p in ps}) == 1
+
+    def split(self, found: list[set[Offset]]) -> float:
+        """How evenly (by weight, 0 to 0.5) a board on which chip set s stands at ``found[s]``
+        splits the pairs still standing between a "yes" and a "no"."""
+        alive = self.alive
+        total = float(self.weight[alive].sum())
+        yes = float(self.weight[alive & self._allowing(found)].sum())
+        return min(yes, total - yes) / total

@@ -1,0 +1,256 @@
+"""When the person says the rule stated back is wrong: find the wrong part, and revise that part only.
+
+The stated-back example shows the pattern where no answer has tried it yet
+(as far from the demonstration as the reading allows), so a reading that is
+too wide about *where* the pattern counts shows itself there. After a "no" to
+the statement the robot tests its conclusions one at a time, with boards that
+each test one ("Is this one a win too?"): first the place (the place space
+opens, :mod:`~c4drake.learn.places`; every earlier board is read again as
+evidence about places, the robot may ask to see the pattern somewhere else
+where it counts, and place questions follow until one place is left), then
+whether the other colour wins the same way; it revises what a "no" refutes and
+states the rule again.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from c4drake.game.board import Board
+from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, ROW, SHOWN
+from c4drake.learn.places import Offset, Place, PlaceSpace
+from c4drake.learn.questions import Question, ShiftForm, question
+from c4drake.learn.wording import shift_words
+
+if TYPE_CHECKING:
+    from c4drake.learn.learner import ConditionLearner
+
+# chip sets kept beside the places: those at most CHIP_SLACK mismatches from the best, at most
+# MAX_CHIP_SETS of them (answers read with only four places in mind may have blamed a chip)
+CHIP_SLACK, MAX_CHIP_SETS = 2, 48
+
+
+@dataclass(frozen=True)
+class PlaceForm:
+    """A board with the reading's pattern at ``offsets`` only (from the demonstration's placement)."""
+
+    offsets: frozenset[Offset]
+
+
+class Revision:
+    """The place questions and re-checks of one learner (see the module docstring)."""
+
+    def __init__(self, learner: "ConditionLearner", place_budget: int | None) -> None:
+        self.learner = learner
+        self.place_budget = place_budget
+        self.places: PlaceSpace | None = None
+        self.queued: list[Question] = []
+        self.wants_place = False  # ask to be shown the pattern somewhere else where it counts
+        self.rejections = 0
+        self.colour_checked = False
+
+    # -- what the reading's pattern is, and where it stands on a board ------------------------
+    def chip_set(self) -> int:
+        """Which demonstrated chips matter (a bitmask): the place space's reading once it is
+        open, else the version space's."""
+        if self.places is not None:
+            return self.places.reading()[0]
+        return self.learner.vs.pick(general=False)[2]
+
+    def pattern(self, s: int | None = None) -> tuple[dict[tuple[int, int], int], list[tuple[int, int]], int]:
+        """The chips of chip set ``s`` (default: the reading's; demonstrated cells -> colour), the
+        reading's empty cells, and ``s``."""
+        lr = self.learner
+        s = self.chip_set() if s is None else s
+        chips = {p: (lr.lesson.player if i < len(lr.own) else lr.lesson.opponent)
+                 for i, p in enumerate(lr.vs.cells) if (s >> i) & 1}
+        return chips, sorted(lr.empties.required | lr.empties.open), s
+
+    def where(self, board: Board, player: int, s: int | None = None) -> set[Offset]:
+        """The offsets at which chip set ``s`` (default: the reading's) stands on ``board`` for
+        ``player``: the placements the board shows."""
+        if player != self.learner.lesson.player:
+            return set()
+        _, empties, s = self.pattern(s)
+        return self.learner.vs.offsets_matching(board, player, s, empties)
+
+    def offset_ranges(self) -> tuple[range, range]:
+        """Row and column offsets that keep the reading's pattern (and its empty cells) on the board."""
+        if self.places is not None:
+            return self.places.row_offsets, self.places.column_offsets
+        chips, empties, _ = self.pattern()
+        cells = list(chips) + empties
+        rows, cols = self.learner.rows, self.learner.columns
+        return (range(-min(r for r, _ in cells), rows - max(r for r, _ in cells)),
+                range(-min(c for _, c in cells), cols - max(c for _, c in cells)))
+
+    def allowed(self) -> list[Offset]:
+        """The offsets the current reading allows."""
+        rows, cols = self.offset_ranges()
+        if self.places is not None:
+            place = self.places.reading()[1]
+            return [(r, c) for r in rows for c in cols if place.allows((r, c))]
+        t = self.learner.vs.pick(general=False)[0]
+        return [(r, c) for r in rows for c in cols
+                if t == ANY or (t == ROW and r == 0) or (t == COLUMN and c == 0) or (t == SHOWN and (r, c) == (0, 0))]
+
+    def tried(self) -> set[Offset]:
+        """Every offset at which a board shown so far had the reading's pattern."""
+        out = {(0, 0)}
+        for q, _ in self.learner.history:
+            out |= self.where(q.board, q.player)
+        return out
+
+    # -- boards -----------------------------------------------------------------------------
+    def board_at(self, offset: Offset) -> Board | None:
+        """A board with the reading's pattern at ``offset`` and nowhere else, or None."""
+        made = self._made_at(offset)
+        return None if made is None else made.board
+
+    def _made_at(self, offset: Offset):
+        lr = self.learner
+        chips, empties, _ = self.pattern()
+        dr, dc = offset
+        clear = [(r + dr, c + dc) for r, c in empties]
+        for variant in range(4):
+            made = lr.composer.compose(chips, offset, clear, variant, player=lr.lesson.player)
+            if made is not None and self.where(made.board, lr.lesson.player) == {offset}:
+                return made
+        return None
+
+    def example(self) -> Board | None:
+        """The stated-back example: the pattern where the reading allows it and no answer has
+        tried it yet, as far from the tried placements as it can be (low rows first)."""
+        tried = self.tried()
+
+        def far(o: Offset) -> tuple:
+            return (-min(abs(o[0] - t[0]) + abs(o[1] - t[1]) for t in tried), o[0], abs(o[1]), o[1])
+
+        for offset in sorted(self.allowed(), key=far):
+            board = self.board_at(offset)
+            if board is not None:
+                return board
+        return None
+
+    # -- after a rejected statement --------------------------------------------------------
+    def reject(self) -> bool:
+        """The person said the stated rule is wrong: test its conclusions one at a time, the place
+        first (the place questions), then whether the other colour wins the same way; False when
+        nothing is left to try (the budget is spent, or every conclusion has been tested)."""
+        lr = self.learner
+        self.rejections += 1
+        if len(lr.history) >= lr.budget:
+            return False
+        rows, cols = self.offset_ranges()
+        if self.places is None and (len(rows) > 1 or len(cols) > 1):
+            self.open_places()
+            if not self.places.settled():
+                return True
+        if not self.colour_checked:
+            self.colour_checked = True
+            return self._queue_colour_check()
+        return False
+
+    def _queue_colour_check(self) -> bool:
+        lr = self.learner
+        if lr.vs.pick(general=False)[1] != BOTH or "colour" not in lr.types:
+            return False
+        chips, empties, _ = self.pattern()
+        swapped = {p: (lr.lesson.opponent if v == lr.lesson.player else lr.lesson.player) for p, v in chips.items()}
+        made = lr.composer.compose(swapped, (0, 0), empties, 0, player=lr.lesson.opponent)
+        if made is None:
+            return False
+        self.queued.append(question(lr.lesson, ("colour",), made, lr.lesson.opponent,
+                                    "I swapped the colours, to check the other colour's way", ShiftForm(True, True, True)))
+        return True
+
+    def answered(self, q: Question, yes: bool) -> bool:
+        """Take a place answer; False when ``q`` was no place question (the learner reads it)."""
+        if not isinstance(q.form, PlaceForm) or self.places is None:
+            return False
+        self._record(q.board, q.player, yes)
+        return True
+
+    def _record(self, board: Board, player: int, yes: bool) -> None:
+        assert self.places is not None
+        self.places.record(lambda s: self.where(board, player, s), yes, self.where(board, player))
+
+    def open_places(self) -> None:
+        """The place space: the chip sets still (nearly) consistent with the answers times every
+        place, with every board asked so far read again as evidence about both."""
+        lr = self.learner
+        rows, cols = self.offset_ranges()
+        vs = lr.vs
+        m = np.where(vs.allowed, vs.miss, np.iinfo(np.int16).max).min(axis=(0, 1))
+        weight = vs.weight.max(axis=(0, 1))
+        order = sorted((i for i in range(len(vs.S)) if m[i] <= m.min() + CHIP_SLACK),
+                       key=lambda i: (m[i], -weight[i]))[:MAX_CHIP_SETS]
+        self.places = PlaceSpace(rows, cols, [int(vs.S[i]) for i in order], [float(weight[i]) for i in order])
+        for q, yes in lr.history:
+            if q.player != lr.lesson.player or (getattr(q.form, "filled", None) and not yes):
+                continue  # the other colour's, or a combined "no" that may blame a filled cell
+            self._record(q.board, q.player, yes)
+        if self.place_budget is not None:
+            lr.budget = max(lr.budget, self.place_budget)
+        self.wants_place = True
+
+    def next_question(self) -> Question | None:
+        """A queued check, or the place question that splits the pairs still standing most evenly."""
+        if self.queued:
+            return self.queued.pop(0)
+        if self.places is None or self.places.settled():
+            return None
+        lr, places = self.learner, self.places
+        best, best_key = None, None
+        for offset in places.offsets:
+            if offset in places.seen:
+                continue
+            made = self._made_at(offset)
+            if made is None:
+                continue
+            split = places.split([self.where(made.board, lr.lesson.player, s) for s in places.chip_sets])
+            if split <= 1e-12:
+                continue
+            far = min(abs(offset[0] - s[0]) + abs(offset[1] - s[1]) for s in places.seen)
+            key = (-round(split, 9), -far, offset)
+            if best_key is None or key < best_key:
+                best, best_key = (offset, made), key
+        if best is None:
+            return None
+        offset, made = best
+        return question(lr.lesson, ("p1_translation",), made, lr.lesson.player,
+                        f"I moved your pattern {shift_words(*offset) or 'back where you showed it'}",
+                        PlaceForm(frozenset({offset})))
+
+    def shown_elsewhere(self, board: Board) -> bool:
+        """The person showed the pattern somewhere else where it counts: that placement is allowed.
+        False when the board does not show the reading's pattern at one new placement."""
+        self.wants_place = False
+        found = self.where(board, self.learner.lesson.player)
+        if self.places is None or len(found) != 1 or found <= self.places.seen:
+            return False
+        self._record(board, self.learner.lesson.player, True)
+        return True
+
+    def seen_cells(self) -> list[frozenset[tuple[int, int]]]:
+        """The cells of the pattern's own chips at every placement seen so far (for "show me
+        the same win somewhere else", which asks for one not among them)."""
+        chips, _, _ = self.pattern()
+        own = [p for p, v in chips.items() if v == self.learner.lesson.player]
+        seen = self.places.seen if self.places is not None else self.tried()
+        return [frozenset((r + dr, c + dc) for r, c in own) for dr, dc in seen]
+
+    def place(self) -> Place | None:
+        """The place the answers allow, once the place space is open."""
+        return None if self.places is None else self.places.reading()[1]
+
+
+def place_anchors(place: Place, anchor: tuple[int, int], rows: range, cols: range) -> str | tuple:
+    """A place as a rules file says it: "any" when it allows every placement, else the anchors."""
+    if place.rows == frozenset(rows) and place.columns == frozenset(cols):
+        return "any"
+    ar, ac = anchor
+    return tuple((ar + dr, ac + dc) for dr in sorted(place.rows) for dc in sorted(place.columns))
+
