@@ -45,8 +45,25 @@ def families(quick: bool) -> dict[str, list[RuleSet]]:
         RuleSet([Condition("y-diag3", ((0, 0, "own"), (1, 1, "own"), (2, 2, "own")), "any", (YELLOW,))]),
         RuleSet([Condition("yr", ((0, 0, "own"), (0, 1, "other"), (1, 0, "own")), ((0, 2),))]),
     ]
+    def anchors(rows: range | list[int], cols: range | list[int]) -> tuple[tuple[int, int], ...]:
+        return tuple((r, c) for r in rows for c in cols)
+
+    col3, row3 = ((0, 0, "own"), (1, 0, "own"), (2, 0, "own")), ((0, 0, "own"), (0, 1, "own"), (0, 2, "own"))
+    diag3 = ((0, 0, "own"), (1, 1, "own"), (2, 2, "own"))
+    skew = ((0, 0, "own"), (0, 1, "own"), (1, 1, "own"), (1, 2, "own"))
+    places = [Condition("mid", col3, anchors(range(0, 4), range(2, 5))),
+              Condition("ends", SQUARE, anchors(range(0, 5), [0, 1, 4, 5])),
+              Condition("low", row3, anchors(range(0, 2), range(0, 5))),
+              Condition("top", row3, anchors(range(3, 6), range(0, 5))),
+              Condition("up", ROW4, anchors(range(1, 6), range(0, 4))),
+              Condition("region", diag3, anchors(range(0, 2), range(1, 4))),
+              Condition("skew", skew, anchors(range(0, 5), range(0, 3))),
+              Condition("diag-ends", diag3, anchors(range(0, 4), [0, 4])),
+              Condition("col-left", ((0, 0, "own"), (1, 0, "own"), (2, 0, "own"), (3, 0, "own")),
+                        anchors(range(0, 3), range(0, 3)))]
     return {
         "standard, each alone": [RuleSet([c]) for c in st.conditions],
+        "places (rows, columns, regions)": [RuleSet([c]) for c in places],
         "standard, one session": [st],
         "variant kinds": variants,
         "standard + house rule": [RuleSet(st.conditions + [Condition("square", SQUARE)])],
@@ -66,24 +83,28 @@ def main() -> int:
     args = ap.parse_args()
     seeds = 1 if args.quick else args.seeds
     boards, games = (2000, 50) if args.quick else (10000, 300)
-    print(f"{'family':24}{'conds':>6}{'q mean':>8}{'q max':>7}{'cpu mean':>10}{'cpu max':>9}{'exact':>9}{'rejected':>10}")
+    print(f"{'family':32}{'conds':>6}{'q mean':>8}{'q max':>7}{'cpu mean':>10}{'cpu max':>9}{'exact':>9}"
+          f"{'rejected':>10}{'sym q':>7}{'demos':>7}")
     for name, truths in families(args.quick).items():
-        qs, cpu, exact, total, rejected = [], [], 0, 0, 0
+        qs, cpu, exact, total, rejected, sym, demos = [], [], 0, 0, 0, 0, 0
         for i, truth in enumerate(truths):
             for seed in range(seeds if name != "random patterns" else 1):
                 learned, report = teach(SimulatedTeacher(truth, seed=seed + i))
                 cpu += condition_cpu(report)
-                qs += [c["questions"] for c in report["conditions"]]
+                qs += [c["questions"] for c in report["conditions"] if "from_symmetry" not in c]
+                sym += sum(c["symmetry_questions"] for c in report["conditions"])
+                demos += report["demonstrations"]
                 rejected += report["rejected"]
                 exact += agreement(truth, learned, boards, games, seed=seed + i).ok
                 total += 1
-        print(f"{name:24}{len(qs):>6}{mean(qs):>8.2f}{max(qs):>7}{mean(cpu):>10.3f}{max(cpu):>9.3f}"
-              f"{f'{exact}/{total}':>9}{rejected:>10}")
-    print(f"(cpu in seconds per condition; exact = learned rules agree with the truth on {boards} boards "
-          f"and in {games} random games)")
+        print(f"{name:32}{len(qs):>6}{mean(qs):>8.2f}{max(qs):>7}{mean(cpu):>10.3f}{max(cpu):>9.3f}"
+              f"{f'{exact}/{total}':>9}{rejected:>10}{sym:>7}{demos:>7}")
+    print(f"(questions: the learner's own per demonstrated condition, symmetry questions apart ('sym q', per "
+          f"family); cpu in seconds per condition; exact = learned rules agree with the truth on {boards} boards "
+          f"and in {games} random games; rejected = statements the teacher said no to; demos = boards shown)")
     res = run_variants(patterns=10 if args.quick else 50)["ours"]
     exact_share = f"{res['exact']}/{res['patterns']}"
-    print(f"{'experiment variants':24}{res['patterns']:>6}{res['questions_mean']:>8.2f}{res['questions_max']:>7}"
+    print(f"{'experiment variants':32}{res['patterns']:>6}{res['questions_mean']:>8.2f}{res['questions_max']:>7}"
           f"{res['cpu_seconds_per_pattern']:>10.3f}{res['cpu_seconds_max']:>9.3f}{exact_share:>9}"
           f"   (cpu per pattern; exact on 600 boards; recognised {res['recognised']}/{res['decided']}, "
           f"false alarms {res['false_alarms']})")

@@ -141,13 +141,13 @@ class Revision:
         nothing is left to try (the budget is spent, or every conclusion has been tested)."""
         lr = self.learner
         self.rejections += 1
-        if len(lr.history) >= lr.budget:
-            return False
         rows, cols = self.offset_ranges()
         if self.places is None and (len(rows) > 1 or len(cols) > 1):
-            self.open_places()
-            if not self.places.settled():
+            self.open_places()  # the budget may grow here
+            if not self.places.settled() and len(lr.history) < lr.budget:
                 return True
+        if len(lr.history) >= lr.budget:
+            return False
         if not self.colour_checked:
             self.colour_checked = True
             return self._queue_colour_check()
@@ -185,8 +185,11 @@ class Revision:
         vs = lr.vs
         m = np.where(vs.allowed, vs.miss, np.iinfo(np.int16).max).min(axis=(0, 1))
         weight = vs.weight.max(axis=(0, 1))
-        order = sorted((i for i in range(len(vs.S)) if m[i] <= m.min() + CHIP_SLACK),
-                       key=lambda i: (m[i], -weight[i]))[:MAX_CHIP_SETS]
+        # the chip sets nearly consistent with the answers, and the demonstration's own chips (with
+        # and without the other colour's): a place the four readings missed may have been blamed on them
+        whole = {vs.own_mask, vs.full} & {int(s) for s in vs.S[vs.allowed.any(axis=(0, 1))]}
+        order = sorted((i for i in range(len(vs.S)) if m[i] <= m.min() + CHIP_SLACK or int(vs.S[i]) in whole),
+                       key=lambda i: (int(vs.S[i]) not in whole, m[i], -weight[i]))[:MAX_CHIP_SETS]
         self.places = PlaceSpace(rows, cols, [int(vs.S[i]) for i in order], [float(weight[i]) for i in order])
         for q, yes in lr.history:
             if q.player != lr.lesson.player or (getattr(q.form, "filled", None) and not yes):
