@@ -44,7 +44,7 @@ def run_ablation(games: int = 30, seed: int = 0, budget: int = 15) -> dict[str, 
         for cond in standard().conditions:
             truth = RuleSet([cond])
             learned, report = teach(SimulatedTeacher(truth, seed=seed), budget=budget, question_types=types,
-                                    max_conditions=1, symmetry=False)
+                                    max_conditions=1, symmetry=False, revise=False)
             ours[label][cond.name] = round(detection_accuracy(truth, learned, games, rng), 2)
             questions[label][cond.name] = report["questions_total"]
     return {"ours": ours, "questions": questions, "paper": PAPER_ABLATION, "games": games}

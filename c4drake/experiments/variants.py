@@ -48,7 +48,7 @@ def run_variants(patterns: int = 50, games: int = 10, seed: int = 0, budget: int
         truth = RuleSet([cond])
         teacher = SimulatedTeacher(truth, seed=seed * 1000 + i)
         t0 = time.process_time()
-        learned, report = teach(teacher, budget=budget, symmetry=False)  # the paper's protocol: one demonstration each
+        learned, report = teach(teacher, budget=budget, symmetry=False, revise=False)  # the paper's protocol
         cpu.append(time.process_time() - t0)
         questions += [c["questions"] for c in report["conditions"]]
         agree = compare_on_boards(truth, learned, 600, seed + i)

@@ -14,22 +14,36 @@ states the rule again.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 
 from c4drake.game.board import Board
-from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, ROW, SHOWN
+from c4drake.learn.composer import Composer
+from c4drake.learn.empties import EmptyCells
+from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, ROW, SHOWN, VersionSpace
 from c4drake.learn.places import Offset, Place, PlaceSpace
-from c4drake.learn.questions import Question, ShiftForm, question
+from c4drake.learn.questions import Lesson, Question, ShiftForm, question
 from c4drake.learn.wording import shift_words
-
-if TYPE_CHECKING:
-    from c4drake.learn.learner import ConditionLearner
 
 # chip sets kept beside the places: those at most CHIP_SLACK mismatches from the best, at most
 # MAX_CHIP_SETS of them (answers read with only four places in mind may have blamed a chip)
 CHIP_SLACK, MAX_CHIP_SETS = 2, 48
+
+
+class Reading(Protocol):
+    """What a revision needs of the learner whose reading it revises (kept apart so neither imports the other)."""
+
+    budget: int
+    rows: int
+    columns: int
+    types: tuple[str, ...]
+    lesson: Lesson
+    own: list[tuple[int, int]]
+    vs: VersionSpace
+    empties: EmptyCells
+    composer: Composer
+    history: list[tuple[Question, bool]]
 
 
 @dataclass(frozen=True)
@@ -42,7 +56,7 @@ class PlaceForm:
 class Revision:
     """The place questions and re-checks of one learner (see the module docstring)."""
 
-    def __init__(self, learner: "ConditionLearner", place_budget: int | None) -> None:
+    def __init__(self, learner: Reading, place_budget: int | None) -> None:
         self.learner = learner
         self.place_budget = place_budget
         self.places: PlaceSpace | None = None

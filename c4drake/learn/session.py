@@ -48,7 +48,7 @@ def transcript_entry(demonstration: int, q: Question, answer: bool) -> dict[str,
 
 def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
           log: Callable[[str], None] | None = None, max_conditions: int = 12, symmetry: bool = True,
-          losses: bool = True, place_budget: int | None = 20) -> TeachResult:
+          losses: bool = True, place_budget: int | None = 20, revise: bool = True) -> TeachResult:
     """A whole teaching session against ``teacher`` (see ``SimulatedTeacher``).
 
     Pre-win questions; then "Can you please show me a way to win?" and, for each
@@ -57,7 +57,8 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
     "no" to the rule stated back leads the robot to look for the part that is wrong and
     revise only it (:mod:`~c4drake.learn.revision`; once place questions open, the
     condition's budget grows to ``place_budget``); a condition ends with the rule the
-    teacher confirmed or, when the budget is spent, the most likely reading. After each
+    teacher confirmed or, when the budget is spent, the most likely reading (with ``revise``
+    off, as in the paper's protocol, a "no" is noted and the reading kept). After each
     confirmed one, the shape's symmetric images are proposed (``symmetry``,
     :mod:`~c4drake.learn.symmetry`). Each report entry holds ``cpu_seconds``, the process
     CPU time that condition took (its questions, answers and the stated-back check), and
@@ -74,7 +75,7 @@ def teach(teacher: Any, budget: int = 15, question_types: Sequence[str] = ALL,
     if players != 2 or not alternating:
         raise ValueError("I can only learn Connect Four variants: two players taking turns")
     session = _Session(teacher, GameTree(players, alternating, teacher.truth.columns, teacher.truth.rows),
-                       budget, question_types, say, symmetry, place_budget)
+                       budget, question_types, say, symmetry, place_budget, revise)
     for asks in ("win", "loss") if losses else ("win",):
         while session.attempts < max_conditions and session.learn_one(asks):
             pass
@@ -85,9 +86,9 @@ class _Session:
     """A teaching session's state: the game, what is learned, the report and the transcript."""
 
     def __init__(self, teacher: Any, tree: GameTree, budget: int, types: Sequence[str],
-                 say: Callable[[str], None], symmetry: bool, place_budget: int | None) -> None:
+                 say: Callable[[str], None], symmetry: bool, place_budget: int | None, revise: bool) -> None:
         self.teacher, self.tree, self.budget, self.types, self.say = teacher, tree, budget, tuple(types), say
-        self.symmetry, self.place_budget = symmetry, place_budget
+        self.symmetry, self.place_budget, self.revise = symmetry, place_budget, revise
         self.rows, self.columns = tree.rows, tree.columns
         self.conditions: list[Condition] = []
         self.attempts = 0
@@ -134,7 +135,7 @@ class _Session:
             if ok:
                 break
             rejections += 1  # a "no" leads somewhere: the robot looks for the wrong part
-            if not learner.reject():
+            if not self.revise or not learner.reject():
                 break
         unsure = learner.unconfirmed()
         if not ok:
