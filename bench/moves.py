@@ -18,7 +18,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not an installed one
 
-from c4drake.game.board import NAME, YELLOW  # noqa: E402
+from c4drake.game.board import NAME, YELLOW, Board  # noqa: E402
 from c4drake.game.match import scripted_chooser, win_or_block  # noqa: E402
 from c4drake.game.rules import standard  # noqa: E402
 from c4drake.game_runner import play_game  # noqa: E402
@@ -38,14 +38,18 @@ def main() -> None:
           f"{robot.fix.turn_rad * 57.2958:.2f} deg from the model")
 
     walls, sims = [], []
-    for column in range(robot.board.columns):
+    board = Board(robot.station.geometry.rows, robot.station.geometry.columns)
+    for column in range(board.columns):
         c0 = time.process_time()
-        report = robot.robot_move(column, YELLOW)
-        ex = report.executions[-1]
+        report = robot.robot_move(board, column, YELLOW)
+        if report.landed_column is not None:
+            board.drop(report.landed_column, YELLOW)
+        ex, grasp = report.executions[-1], report.grasps[-1]
         walls.append(report.wall_s)
         sims.append(ex.sim_s)
         print(f"robot move column {column}: {report.wall_s:.2f} s wall ({time.process_time() - c0:.2f} s CPU, "
-              f"{ex.sim_s:.2f} s simulated), release error {1000 * ex.release_error_m:.2f} mm, "
+              f"{ex.sim_s:.2f} s simulated), cup on the chip at the pick {1000 * grasp.sideways_m:.2f} mm sideways, "
+              f"{1000 * grasp.depth_m:.2f} mm deep, release error {1000 * ex.release_error_m:.2f} mm, "
               f"{'ok' if report.ok else 'FAILED: ' + report.message}")
     print(f"robot move: median {statistics.median(walls):.2f} s wall, max {max(walls):.2f} s, "
           f"{statistics.median(sims):.2f} s simulated")
@@ -59,7 +63,7 @@ def main() -> None:
         robot_moves = [m.wall_s for m in result.moves if m.by_robot]
         person_moves = [m.wall_s for m in result.moves if not m.by_robot]
         print(f"game {game + 1}: {len(result.moves)} moves ({result.columns}), {result.announce()}, "
-              f"camera agreed after every move: {result.camera_always_ok}")
+              f"every chip landed where it was aimed, as the camera saw it: {result.all_as_chosen}")
         print(f"  robot moves {statistics.mean(robot_moves):.2f} s wall each (incl. engine + camera), "
               f"person drops {statistics.mean(person_moves):.2f} s each")
         print(f"  whole game: {result.wall_s:.1f} s wall, {time.process_time() - c0:.1f} s CPU")
