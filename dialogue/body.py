@@ -4,6 +4,11 @@ The dialogue never imports Drake: it talks to anything with these methods.
 In the product (and in the tests) that is `c4drake.robot.Robot`, the real
 Drake station with its arm, cameras and vision; keeping the protocol small
 means the conversation logic can be read and changed without the simulator.
+
+The body keeps no board: the dialogue does, and learns where every chip went
+from `look` alone (`c4drake.game_runner.seen_drop` compares the camera's board
+with the one it kept). `person_drop` says nothing about where the chip fell,
+and `robot_move` is told the board the dialogue keeps.
 """
 from __future__ import annotations
 
@@ -23,12 +28,15 @@ class Sight(Protocol):
 
 
 class MoveOutcome(Protocol):
-    """How an arm move went (`c4drake.robot.MoveReport`)."""
+    """How an arm move went (`c4drake.robot.MoveReport`): where the camera saw the one new chip
+    (None: no such chip), the camera's board (None: not sure), what went wrong in the end and
+    what went wrong on the way and was tried again (sentences)."""
 
     ok: bool
     landed_column: int | None
     seen_board: Board | None
     message: str
+    retried: list[str]
 
 
 class Body(Protocol):
@@ -37,11 +45,12 @@ class Body(Protocol):
     @property
     def meshcat_url(self) -> str | None: ...
 
-    def person_drop(self, column: int, colour: int) -> tuple[int, int] | None:
-        """The person drops a chip of ``colour`` (1 yellow, 2 red); the (row, column) it settled in."""
+    def person_drop(self, column: int, colour: int) -> None:
+        """The person drops a chip of ``colour`` (1 yellow, 2 red) into ``column``; where it went, `look` tells."""
 
-    def robot_move(self, column: int, colour: int) -> MoveOutcome:
-        """The arm picks a chip from the feeder and drops it in ``column``, checked by camera."""
+    def robot_move(self, board: Board, column: int, colour: int) -> MoveOutcome:
+        """The arm picks a chip from the feeder and drops it in ``column`` of ``board`` (the board the
+        dialogue keeps), checked by camera."""
 
     def look(self) -> Sight:
         """Read the board through the robot's camera."""

@@ -18,8 +18,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from c4drake.game.board import Board
+from c4drake.game.board import NAME, Board
+from c4drake.game.gametree import GameTree
 from c4drake.game.rules import Condition, RuleSet
+from c4drake.game_runner import seen_drop
 from c4drake.learn.learner import ConditionLearner, Question
 from c4drake.search.engine import Engine
 from c4drake.search.levels import Level, parse_level
@@ -38,6 +40,7 @@ class Phase(enum.Enum):
 
     PLAYERS = "players"
     TURNS = "turns"
+    OTHER_GAME = "a game I can learn?"
     DEMONSTRATE = "show me a way to win"
     SEEN = "check what I saw"
     QUESTION = "questions"
@@ -47,6 +50,7 @@ class Phase(enum.Enum):
     LEVEL = "choose a level"
     STARTER = "who starts"
     MOVE = "playing"
+    WHERE = "where is the chip?"
     AGAIN = "again?"
     RESUME = "go on from last time?"
     QUIT_ASK = "quit?"
@@ -79,6 +83,18 @@ class Game:
     moves: list[int] = field(default_factory=list)
 
 
+@dataclass
+class Pending:
+    """A chip the camera could not place: the board it was dropped onto, its colour, the column
+    it was dropped (or aimed) into, and the phase that goes on once its place is known
+    (DEMONSTRATE or MOVE)."""
+
+    before: Board
+    colour: int
+    column: int
+    back: Phase
+
+
 class Conversation(abc.ABC):
     """The state of the talk and the robot's voice, eyes and hands; `dialogue.core.Dialogue` runs it."""
 
@@ -94,6 +110,7 @@ class Conversation(abc.ABC):
         self.exit_code = 0
         self.saved_to: Path | None = None
         # teaching
+        self.tree: GameTree | None = None  # the game the pre-win answers set up
         self.drops: list[Drop] = []
         self.demo_board = Board()
         self.seen: Board | None = None
@@ -109,6 +126,8 @@ class Conversation(abc.ABC):
         self.game: Game | None = None
         self.games_played = 0
         self.rng = random.Random(settings.seed)
+        # a chip the camera could not place (phase WHERE)
+        self.pending: Pending | None = None
         self.pictures = Pictures(body, settings.pictures_dir or settings.rules_path.parent / "pictures",
                                  settings.picture_width)
 
@@ -155,15 +174,24 @@ class Conversation(abc.ABC):
             return False
         return True
 
-    def person_drop(self, column: int, colour: int) -> int | None:
-        """Drop the person's chip in the simulation; the column it settled in, None if it missed."""
-        cell = self.body.person_drop(column, colour)
-        if cell is None:
-            self.robot(f"That chip did not land in the board (column {column}); please try again.")
-            return None
-        if cell[1] != column:
-            self.robot(f"The chip bounced into column {cell[1]} instead of {column}.")
-        return int(cell[1])
+    def find_chip(self, pending: Pending) -> int | None:
+        """Where the chip of ``pending`` went, by the camera: its column when the camera sees exactly
+        one new chip of its colour; otherwise the robot says why not, asks the person (phase WHERE)
+        and returns None."""
+        sight = self.body.look()
+        seen = seen_drop(pending.before, sight.board if sight.confident else None, pending.colour)
+        if seen.column is not None:
+            self.pending = None
+            return seen.column
+        reason = f" ({sight.reason})" if not sight.confident and sight.reason else ""
+        self.ask_where(pending, seen.problem + reason)
+        return None
+
+    def ask_where(self, pending: Pending, problem: str) -> None:
+        """Say why the camera cannot place the chip of ``pending`` and ask the person where it is."""
+        self.robot(f"I can't tell where the {NAME[pending.colour]} chip went: {problem}.")
+        self.pending = pending
+        self.begin(Phase.WHERE)
 
     # -- saving ---------------------------------------------------------------
     def save(self) -> Path | None:

@@ -39,6 +39,7 @@ class SimulatedPerson:
         self.queue: list[str] = []
         self.demo: Board | None = None
         self.starts = 0
+        self.looked_again = False  # asked where a chip is: looking again first, then the column typed
         self._engine: Engine | None = None
 
     def _demonstrate(self, learned: RuleSet | None) -> Board | None:
@@ -50,6 +51,12 @@ class SimulatedPerson:
             return str(self.teacher.players())
         if p is Phase.TURNS:
             return "y" if self.teacher.alternating() else "n"
+        if p is Phase.OTHER_GAME:
+            return "n"  # the teacher's game is not one this board supports
+        if p is Phase.WHERE:
+            assert d.pending is not None
+            self.looked_again = not self.looked_again
+            return "again" if self.looked_again else str(d.pending.column)
         if p is Phase.DEMONSTRATE:
             if not self.queue:
                 if self.demo is None:

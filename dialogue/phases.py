@@ -3,21 +3,22 @@
 A phase is one entry: how the robot asks for its answer (said on entering
 the phase and again after a pause: 'no, let's go on', a failure), the prompt
 before the cursor, its help, and what the person's line does. A yes/no phase
-names what a yes does, what a no does and what to say to anything else; any
-other phase names the handler that reads the line. Adding a phase is one
-entry here plus its handler (in `dialogue.teaching` or `dialogue.playing`).
+names what a yes does, what a no does, what to say to anything else and any
+other words it understands ('why' at a question); any other phase names the
+handler that reads the line. Adding a phase is one entry here plus its
+handler (in `dialogue.teaching` or `dialogue.playing`).
 'quit' and 'help' are read before any phase sees the line
 (`dialogue.core.Dialogue.handle`).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import partial
-from typing import Callable
+from typing import Callable, Mapping
 
 from . import playing, teaching
 from .conversation import Conversation, Phase
-from .words import yes_no
+from .words import command, yes_no
 
 Action = Callable[[Conversation], None]
 Handler = Callable[[Conversation, str], None]
@@ -30,11 +31,13 @@ def words_for(d: Conversation, words: Words) -> str:
 
 @dataclass(frozen=True)
 class YesNo:
-    """The answers of a yes/no phase: what a yes does, what a no does, what to say to anything else."""
+    """The answers of a yes/no phase: what a yes does, what a no does, what to say to anything else,
+    and what the other words it understands do."""
 
     yes: Action
     no: Action
     junk: Words
+    also: Mapping[str, Action] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -62,6 +65,10 @@ class Step:
         """What the person's line (stripped) does in this phase."""
         if not isinstance(self.answer, YesNo):
             self.answer(d, text)
+            return
+        other = self.answer.also.get(command(text))
+        if other is not None:
+            other(d)
             return
         answer = yes_no(text)
         if answer is None:
@@ -110,8 +117,14 @@ PHASES: dict[Phase, Step] = {
         help="Tell me how many people play this game, as a number (e.g. 2)."),
     Phase.TURNS: Step(
         ask=teaching.TURNS_QUESTION,
-        answer=YesNo(yes=teaching.turn_taking, no=says(f"{teaching.ONLY_TURN_TAKING} {teaching.TURNS_QUESTION}"),
+        answer=YesNo(yes=teaching.turn_taking, no=teaching.no_turns,
                      junk=please("do players take alternative turns?"))),
+    Phase.OTHER_GAME: Step(
+        ask=teaching.OTHER_GAME_QUESTION,
+        answer=YesNo(yes=teaching.two_players_taking_turns,
+                     no=finishes("All right, we stop here: this board is for two players taking turns. Goodbye."),
+                     junk=please("shall we teach me a game for two players who take turns?")),
+        help=f"{teaching.TWO_TAKING_TURNS} Answer y to teach me one, n to stop."),
     Phase.DEMONSTRATE: Step(
         ask=teaching.ask_for_demonstration, answer=teaching.on_demonstrate,
         prompt="you (column, r column, undo, done)> ", help=teaching.demonstration_help),
@@ -121,8 +134,10 @@ PHASES: dict[Phase, Step] = {
     Phase.QUESTION: Step(
         ask=teaching.ask_question_again,
         answer=YesNo(yes=partial(teaching.answer_question, yes=True), no=partial(teaching.answer_question, yes=False),
-                     junk=lambda d: please(teaching.question_text(d))),
-        help="Look at the picture and answer y if it is a win for that colour, n if not (one key is enough)."),
+                     junk=lambda d: please(teaching.question_text(d)),
+                     also=dict.fromkeys(teaching.WHY_WORDS, teaching.explain_question)),
+        help="Look at the picture and answer y if it is a win for that colour, n if not (one key is enough); "
+             "'why' shows how I made this board from your demonstration."),
     Phase.STATE_BACK: Step(
         ask=teaching.state_back,
         answer=YesNo(yes=teaching.keep_rule, no=teaching.try_again,
@@ -150,6 +165,10 @@ PHASES: dict[Phase, Step] = {
     Phase.MOVE: Step(
         ask=playing.ask_for_move, answer=playing.on_move, prompt=playing.move_prompt,
         help="Type a column number to drop your chip there; 'show' shows the board; 'resign' gives up this game."),
+    Phase.WHERE: Step(
+        ask=playing.ask_where, answer=playing.on_where, prompt="you (column, again, none)> ",
+        help="My camera could not tell where that chip went. Look at the board: type the column the chip is in, "
+             "'again' after you fixed what hid it, or 'none' if it is not on the board."),
     Phase.AGAIN: Step(
         ask="Again?",
         answer=YesNo(yes=begins(Phase.LEVEL), no=finishes("Thank you for playing with me! Goodbye."),

@@ -1,22 +1,28 @@
 """Playing: a game of the taught rules, with the robot's arm making its moves and the dialogue as referee.
 
-The logical board (`Game.board`) is the record both players agree on; the
-camera reads the real board after every move, and where the two differ the
-robot says so and goes by the moves made. Each public function here is an
-action or a handler that the phase table (`dialogue.phases`) names.
+The board the game goes on from (`Game.board`) is what the camera saw: after
+every drop, the person's or the robot's, the robot looks, and the chip is where
+it saw it. Where the camera cannot tell (not sure, or a change no single chip
+makes), the robot says so and asks the person (phase WHERE: look again, or type
+the column), for the demonstration's chips too. Each public function here is
+an action or a handler that the phase table (`dialogue.phases`) names.
 """
 from __future__ import annotations
 
-from c4drake.game.board import NAME, RED, YELLOW, Board, other
+from c4drake.game.board import NAME, RED, YELLOW, other
+from c4drake.game.words import read_number
+from c4drake.game_runner import seen_drop
 from c4drake.search.engine import Engine
 from c4drake.search.levels import read_level
 
-from .conversation import Conversation, Game, Phase
-from .teaching import start_demonstration
+from .conversation import Conversation, Game, Pending, Phase
+from .teaching import demo_chip, start_demonstration
 from .text import board_text
 from .words import I_START, RESIGN_WORDS, YOU_START, command, parse_drop, win_words
 
 YOUR_MOVE = "Your move: which column?"
+LOOK_AGAIN_WORDS = {"again", "look", "look again", "try again"}
+NOWHERE_WORDS = {"none", "nowhere", "not on the board", "missed", "gone"}
 
 
 # -- level and who starts -----------------------------------------------------------
@@ -104,12 +110,30 @@ def on_move(d: Conversation, text: str) -> None:
         return
     if not d.column_ok(g.board, drop.column):
         return
-    landed = d.person_drop(drop.column, g.person)
-    if landed is None:
+    d.body.person_drop(drop.column, g.person)
+    pending = Pending(g.board.copy(), g.person, drop.column, Phase.MOVE)
+    column = d.find_chip(pending)
+    if column is not None:
+        person_moved(d, pending, column, told=False)
+
+
+def person_moved(d: Conversation, pending: Pending, column: int | None, told: bool) -> None:
+    """The person's chip is where the camera saw it, or where they say (None: not on the board); the robot's turn."""
+    g = d.game
+    assert g is not None
+    d.phase = Phase.MOVE
+    if column is None:
+        d.robot(f"Then please drop your {NAME[g.person]} chip again. (column 0-{g.board.columns - 1})")
         return
-    g.board.drop(landed, g.person)
-    g.moves.append(landed)
-    after_move(d, f"You dropped a {NAME[g.person]} chip in column {landed}.")
+    g.board.drop(column, g.person)
+    g.moves.append(column)
+    if told:
+        words = f"All right: your {NAME[g.person]} chip is in column {column}."
+    elif column != pending.column:
+        words = f"I saw your {NAME[g.person]} chip land in column {column}, not in column {pending.column}."
+    else:
+        words = f"I saw your {NAME[g.person]} chip land in column {column}."
+    after_move(d, words, told)
     if d.phase is Phase.MOVE:
         robot_turn(d)
 
@@ -121,7 +145,8 @@ def robots_turn(g: Game) -> bool:
 
 
 def robot_turn(d: Conversation) -> None:
-    """The engine picks a column, the arm drops the chip; where the arm fails, the person helps."""
+    """The engine picks a column, the arm drops the chip, the camera says where it went;
+    where the arm could not get the chip onto the board, the person drops it for the robot."""
     g = d.game
     assert g is not None
     choice = g.engine.choose(g.board, g.robot, level=g.level, time_limit=d.settings.time_limit, rng=d.rng)
@@ -130,39 +155,52 @@ def robot_turn(d: Conversation) -> None:
     if reason:
         d.robot(f"{reason[0].upper()}{reason[1:]}.".replace("..", "."))
     d.robot(f"I'll drop my {NAME[g.robot]} chip in column {column}. (my arm is moving)")
-    report = d.body.robot_move(column, g.robot)
-    landed = report.landed_column
-    seen = report.seen_board
-    if not report.ok:
-        d.robot(f"Oops: {report.message or 'my move did not go as planned'}.")
-        if landed is None or not g.board.can_drop(landed):
-            # The arm could not get a chip into the board: the person helps, in the simulation too.
-            d.robot(f"(you drop my {NAME[g.robot]} chip into column {column} for me)")
-            cell = d.body.person_drop(column, g.robot)
-            landed = int(cell[1]) if cell is not None else column
-            seen = None
-    g.board.drop(landed, g.robot)
-    g.moves.append(landed)
-    after_move(d, f"My chip is in column {landed}.", seen=seen)
+    before = g.board.copy()
+    report = d.body.robot_move(before, column, g.robot)
+    for line in report.retried:
+        d.robot(line)
+    if report.message:
+        d.robot(f"Oops: {report.message}.")
+    pending = Pending(before, g.robot, column, Phase.MOVE)
+    if report.landed_column is not None:
+        robot_chip(d, pending, report.landed_column, told=False)
+    elif report.seen_board == before:  # the camera is sure the chip never reached the board
+        drop_my_chip_for_me(d, pending)
+    else:
+        d.ask_where(pending, seen_drop(before, report.seen_board, g.robot).problem)
+
+
+def drop_my_chip_for_me(d: Conversation, pending: Pending) -> None:
+    """The person drops the robot's chip where it aimed, in the simulation too; the camera checks it."""
+    d.robot(f"(you drop my {NAME[pending.colour]} chip into column {pending.column} for me)")
+    d.body.person_drop(pending.column, pending.colour)
+    column = d.find_chip(pending)
+    if column is not None:
+        robot_chip(d, pending, column, told=False)
+
+
+def robot_chip(d: Conversation, pending: Pending, column: int | None, told: bool) -> None:
+    """The robot's chip is where the camera saw it, or where the person says; None: not on the board."""
+    g = d.game
+    assert g is not None
+    d.phase = Phase.MOVE
+    if column is None:
+        drop_my_chip_for_me(d, pending)
+        return
+    g.board.drop(column, g.robot)
+    g.moves.append(column)
+    after_move(d, f"All right: my chip is in column {column}." if told else f"My chip is in column {column}.", told)
     if d.phase is Phase.MOVE:
         d.robot(YOUR_MOVE)
 
 
-def after_move(d: Conversation, words: str, seen: Board | None = None) -> None:
-    """Read the board with the camera, show it, and announce the end if the move decided it."""
+def after_move(d: Conversation, words: str, told: bool) -> None:
+    """Show the board the game goes on from, and announce the end if the move decided it."""
     g = d.game
     assert g is not None and d.rules is not None
     d.robot(words)
-    if seen is None:
-        seen = d.look()
-    if seen is None or seen == g.board:
-        d.robot("The board, as my camera reads it:" if seen is not None else "The board:")
-        d.say(board_text(g.board, [g.board.history[-1]]))
-    else:
-        d.robot("My camera sees something different from the moves we made:")
-        d.show_board(seen)
-        d.robot("I'll go by the moves we made:")
-        d.say(board_text(g.board, [g.board.history[-1]]))
+    d.robot("The board, with that chip where you told me:" if told else "The board, as my camera reads it:")
+    d.say(board_text(g.board, [g.board.history[-1]]))
     outcome = d.rules.outcome_after_move(g.board)
     if outcome is None:
         return
@@ -174,6 +212,54 @@ def after_move(d: Conversation, words: str, seen: Board | None = None) -> None:
         who = "I win" if outcome == g.robot else "You win"
         d.robot(f"{who}: {how}.")
     game_over(d)
+
+
+# -- a chip the camera could not place ------------------------------------------------
+def ask_where(d: Conversation) -> None:
+    p = d.pending
+    assert p is not None
+    if p.back is Phase.DEMONSTRATE:
+        chip = f"the {NAME[p.colour]} chip you dropped into column {p.column}"
+    elif d.game is not None and p.colour == d.game.person:
+        chip = f"your {NAME[p.colour]} chip (you dropped it into column {p.column})"
+    else:
+        chip = f"my {NAME[p.colour]} chip (I aimed at column {p.column})"
+    d.robot(f"Where is {chip}? Type the column it is in (0-{p.before.columns - 1}), 'again' and I will "
+            "look again, or 'none' if it is not on the board.")
+
+
+def on_where(d: Conversation, text: str) -> None:
+    p = d.pending
+    assert p is not None
+    low = command(text)
+    if low in LOOK_AGAIN_WORDS:
+        d.robot("I'll look again.")
+        column = d.find_chip(p)
+        if column is not None:
+            chip_placed(d, p, column, told=False)
+        return
+    if low in NOWHERE_WORDS:
+        d.pending = None
+        chip_placed(d, p, None, told=True)
+        return
+    column = read_number(low)
+    if column is None:
+        d.robot(f"Please type the column the {NAME[p.colour]} chip is in, 'again' or 'none'.")
+        return
+    if not d.column_ok(p.before, column):
+        return
+    d.pending = None
+    chip_placed(d, p, column, told=True)
+
+
+def chip_placed(d: Conversation, pending: Pending, column: int | None, told: bool) -> None:
+    """Go on from where the chip is: in the demonstration, or in the game (the person's move or the robot's)."""
+    if pending.back is Phase.DEMONSTRATE:
+        demo_chip(d, pending, column, told)
+    elif d.game is not None and pending.colour == d.game.person:
+        person_moved(d, pending, column, told)
+    else:
+        robot_chip(d, pending, column, told)
 
 
 def game_over(d: Conversation) -> None:

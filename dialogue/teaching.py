@@ -4,32 +4,45 @@ The flow follows the paper (Ayub & Wagner 2020, sections 4.1-4.2): the two
 pre-win questions, "Can you please show me a way to win?", the robot reading
 the demonstration with its camera, yes/no questions about pictures of
 hypothetical boards, the condition stated back, "Is there another way to
-win?". A session that stopped mid-questions goes on from its notes
-(`dialogue.progress`). Each public function here is an action or a handler
-that the phase table (`dialogue.phases`) names.
+win?". The pre-win answers set up the game tree (`c4drake.game.gametree.GameTree`)
+that every demonstration becomes a branch of; this board supports two players
+taking turns, and any other answer is told so, with a way on. Every chip of
+the demonstration goes where the camera saw it (or, where the camera cannot
+tell, where the person says). A session that stopped mid-questions goes on
+from its notes (`dialogue.progress`). Each public function here is an action
+or a handler that the phase table (`dialogue.phases`) names.
 """
 from __future__ import annotations
 
 import re
 
 from c4drake.game.board import NAME, Board
+from c4drake.game.gametree import GameTree, GameTreeError
 from c4drake.game.rules import RuleSet
 from c4drake.game.words import read_number, unique_name
 from c4drake.learn.learner import ConditionLearner, Question
 
-from .conversation import Conversation, Phase
+from .conversation import Conversation, Pending, Phase
 from .progress import Answer, Progress, forget
 from .text import board_text
 from .words import DONE_WORDS, Drop, command, parse_drop
 
 PLAYERS_QUESTION = "How many players can play this game?"
 TURNS_QUESTION = "Is this a type of game in which players take alternative turns?"
-ONLY_TURN_TAKING = "I can only play two-player turn-taking games on this board for now."
+TWO_TAKING_TURNS = ("This board is made for two players who take turns, so a game for two players "
+                    "taking turns is what I can learn here.")
+OTHER_GAME_QUESTION = "Shall we teach me a game for two players who take turns instead? (n stops)"
 SHOW_ME = "Can you please show me a way to win?"
 SEEN_QUESTION = "Is that what is on the board?"
+WHY_WORDS = {"why", "why?", "explain"}
 
 
-# -- pre-win questions ----------------------------------------------------------
+# -- pre-win questions: the game tree ----------------------------------------------
+def board_size(d: Conversation) -> tuple[int, int]:
+    """(rows, columns) of the board being taught: the rules' so far, else the standard 6 x 7."""
+    return (d.rules.rows, d.rules.columns) if d.rules else (6, 7)
+
+
 def on_players(d: Conversation, text: str) -> None:
     t = text.lower().strip().rstrip(".")
     n = read_number(re.sub(r"\s*players?$", "", t))
@@ -37,8 +50,12 @@ def on_players(d: Conversation, text: str) -> None:
         d.robot("Please tell me a number, like 2." if t else
                 "I didn't hear a number: how many players can play this game?")
         return
-    if n != 2:
-        d.robot(f"{ONLY_TURN_TAKING} {PLAYERS_QUESTION}")
+    rows, cols = board_size(d)
+    try:
+        d.tree = GameTree(n, True, cols, rows)  # whether they take turns is asked next
+    except GameTreeError:
+        d.tree = None
+        other_game(d)
         return
     d.begin(Phase.TURNS)
 
@@ -48,13 +65,39 @@ def turn_taking(d: Conversation) -> None:
     start_demonstration(d)
 
 
+def no_turns(d: Conversation) -> None:
+    d.tree = None
+    other_game(d)
+
+
+def other_game(d: Conversation) -> None:
+    """A game this board does not support: say what can be learned here and offer a way on."""
+    d.robot(TWO_TAKING_TURNS)
+    d.begin(Phase.OTHER_GAME)
+
+
+def two_players_taking_turns(d: Conversation) -> None:
+    rows, cols = board_size(d)
+    d.tree = GameTree(2, True, cols, rows)
+    turn_taking(d)
+
+
+def game_tree(d: Conversation) -> GameTree:
+    """The game the pre-win answers set up; a session that went on from its notes, or from
+    saved rules, answered them before: two players taking turns (the only game taught here)."""
+    if d.tree is None:
+        rows, cols = board_size(d)
+        d.tree = GameTree(2, True, cols, rows)
+    return d.tree
+
+
 # -- demonstration ----------------------------------------------------------------
 def start_demonstration(d: Conversation) -> None:
     """An empty board (the simulation's too) and the request to show a way to win."""
     d.phase = Phase.DEMONSTRATE
     d.progress = None
     forget(d.progress_file)
-    rows, cols = (d.rules.rows, d.rules.columns) if d.rules else (6, 7)
+    rows, cols = board_size(d)
     d.demo_board = Board(rows, cols)
     d.drops = []
     d.seen = None
@@ -92,9 +135,7 @@ def on_demonstrate(d: Conversation, text: str) -> None:
             d.show_board(d.demo_board)
         return
     if low == "clear":
-        d.body.clear_board()
-        d.demo_board = Board(d.demo_board.rows, d.demo_board.columns)
-        d.drops = []
+        clear_demonstration(d)
         d.robot("I emptied the board.")
         return
     if low == "undo":
@@ -107,26 +148,57 @@ def on_demonstrate(d: Conversation, text: str) -> None:
         return
     if not d.column_ok(d.demo_board, drop.column):
         return
-    landed = d.person_drop(drop.column, drop.colour)
-    if landed is None:
+    d.body.person_drop(drop.column, drop.colour)
+    pending = Pending(d.demo_board.copy(), drop.colour, drop.column, Phase.DEMONSTRATE)
+    column = d.find_chip(pending)
+    if column is not None:
+        demo_chip(d, pending, column, told=False)
+
+
+def demo_chip(d: Conversation, pending: Pending, column: int | None, told: bool) -> None:
+    """The demonstration's chip is where the camera saw it, or where the person says (None: not on the board)."""
+    d.phase = Phase.DEMONSTRATE
+    colour = NAME[pending.colour]
+    if column is None:
+        d.robot(f"Then the {colour} chip is not on the board; drop it again if you want it there.")
         return
-    row = d.demo_board.drop(landed, drop.colour)
-    d.drops.append(Drop(drop.colour, landed))
-    d.say(board_text(d.demo_board, [(row, landed)]))
-    d.robot(f"A {NAME[drop.colour]} chip fell into column {landed}.")
+    row = d.demo_board.drop(column, pending.colour)
+    d.drops.append(Drop(pending.colour, column))
+    d.say(board_text(d.demo_board, [(row, column)]))
+    if told:
+        d.robot(f"All right: the {colour} chip is in column {column}.")
+    elif column != pending.column:
+        d.robot(f"I saw the {colour} chip land in column {column}, not in column {pending.column}.")
+    else:
+        d.robot(f"I saw a {colour} chip land in column {column}.")
+
+
+def clear_demonstration(d: Conversation) -> None:
+    d.body.clear_board()
+    d.demo_board = Board(d.demo_board.rows, d.demo_board.columns)
+    d.drops = []
 
 
 def undo_drop(d: Conversation) -> None:
+    """Take the last chip back and check the board that is left with the camera."""
     if not d.drops:
         d.robot("There is nothing to undo: the board is empty.")
         return
     last = d.drops.pop()
     # The simulation has no "lift a chip out": empty the board and drop the rest again.
     d.body.clear_board()
-    d.demo_board = Board(d.demo_board.rows, d.demo_board.columns)
+    left = Board(d.demo_board.rows, d.demo_board.columns)
     for drop in d.drops:
         d.body.person_drop(drop.column, drop.colour)
-        d.demo_board.drop(drop.column, drop.colour)
+        left.drop(drop.column, drop.colour)
+    sight = d.body.look()
+    if not sight.confident or sight.board != left:
+        why = f"I am not sure what I see ({sight.reason})" if not sight.confident else "I see another board"
+        d.robot(f"I took back the {NAME[last.colour]} chip in column {last.column}, but {why}, "
+                "so I emptied the board: please drop your chips again.")
+        clear_demonstration(d)
+        return
+    d.demo_board = left
     d.show_board(d.demo_board)
     d.robot(f"I took back the {NAME[last.colour]} chip in column {last.column}.")
 
@@ -139,13 +211,13 @@ def demonstration_done(d: Conversation) -> None:
     d.robot("Let me look at the board with my camera...")
     seen = d.look()
     if seen is None:
-        d.robot("I could not read the board, so I will go by the chips you typed.")
+        d.robot("I could not read the board, so I will go by the board as I saw it chip by chip.")
         seen = d.demo_board.copy()
     d.seen = seen
     d.robot("This is what I see, as you see it:")
     d.show_board(seen)
     if seen != d.demo_board:
-        d.robot("That is not what I expected from the chips you typed.")
+        d.robot("That is not the board I saw chip by chip.")
     d.phase = Phase.SEEN
     d.robot(SEEN_QUESTION)
 
@@ -164,7 +236,7 @@ def seen_right(d: Conversation) -> None:
 def seen_wrong(d: Conversation) -> None:
     """The camera misread the board: go by the typed chips; else the demonstration itself needs fixing."""
     if d.seen != d.demo_board:
-        d.robot("Then my camera got it wrong. I will use the chips you typed instead:")
+        d.robot("Then my camera got it wrong this time. I will use the board as I saw it chip by chip:")
         d.seen = d.demo_board.copy()
         d.show_board(d.seen)
         d.robot("Is that right?")
@@ -178,7 +250,7 @@ def make_learner(d: Conversation, demo: Board) -> bool:
     """A learner for ``demo`` (knowing the rules taught so far); False, and why, when it cannot learn from it."""
     known = d.rules if d.rules and d.rules.conditions else None
     try:
-        d.learner = ConditionLearner(demo, known=known, budget=d.settings.budget)
+        d.learner = ConditionLearner(demo, known=known, budget=d.settings.budget, tree=game_tree(d))
     except ValueError as e:
         d.phase = Phase.DEMONSTRATE
         d.robot(f"I can't learn from that board: {e}")
@@ -224,6 +296,21 @@ def show_question(d: Conversation, q: Question, again: bool = False) -> None:
 def ask_question_again(d: Conversation) -> None:
     assert d.question is not None
     show_question(d, d.question, again=True)
+
+
+def explain_question(d: Conversation) -> None:
+    """'why' at a question: the game tree's calls that made its board from the demonstration."""
+    assert d.learner is not None and d.question is not None
+    q = d.question
+    d.robot(f"Your demonstration is this branch of the game tree: {d.learner.demo_branch}")
+    if q.calls:
+        d.robot("I made this question's board from it with these calls:")
+        for call in q.calls:
+            d.say(f"  {call}")
+        d.robot(f"They give the question's branch: {q.branch}")
+    else:
+        d.robot("This question's board is that branch itself.")
+    d.robot(q.text)
 
 
 def question_text(d: Conversation) -> str:

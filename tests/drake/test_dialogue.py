@@ -26,6 +26,7 @@ from dialogue.conversation import Phase, Settings
 from dialogue.core import Dialogue
 from dialogue.progress import progress_path
 from dialogue.shell import Shell
+from dialogue.teaching import TWO_TAKING_TURNS
 
 COLUMN_TRUTH = RuleSet([standard().conditions[1]])  # four in a column, both colours
 
@@ -51,11 +52,11 @@ class CtrlCDuringFirstMove(CountingBody):
 
     fired = False
 
-    def robot_move(self, column: int, colour: int) -> Any:
+    def robot_move(self, board: Board, column: int, colour: int) -> Any:
         if not self.fired:
             self.fired = True
             signal.raise_signal(signal.SIGINT)
-        return self.robot.robot_move(column, colour)
+        return self.robot.robot_move(board, column, colour)
 
 
 Reply = Callable[[Dialogue], str]
@@ -121,7 +122,9 @@ def truthful(truth: RuleSet) -> Reply:
                               for c in truth.conditions) else "n"
         if d.phase is Phase.MOVE:  # a beginner: stacks chips in the leftmost open column
             return str(d.game.board.legal_moves()[0])
-        return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.ANOTHER: "n", Phase.PLAY_OFFER: "y",
+        if d.phase is Phase.WHERE:  # where the chip was dropped
+            return str(d.pending.column)
+        return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.OTHER_GAME: "y", Phase.ANOTHER: "n", Phase.PLAY_OFFER: "y",
                 Phase.LEVEL: "1", Phase.STARTER: "me", Phase.AGAIN: "n", Phase.QUIT_ASK: "n",
                 Phase.RESUME: "y"}.get(d.phase, "<EOF>")
 
@@ -159,12 +162,12 @@ def test_teach_the_column_win_then_play_a_full_game_in_drake(robot: Any, tmp_pat
     assert d.games_played == 1 and g is not None
     outcome = COLUMN_TRUTH.outcome_after_move(g.board, incremental=False)
     assert outcome is not None
-    assert body.looks >= 1 + sum(1 for phase, _ in keyboard.typed if phase is Phase.MOVE)
-    assert "My camera sees something different" not in said
+    assert body.looks >= 5 + sum(1 for phase, _ in keyboard.typed if phase is Phase.MOVE)  # and each demo chip
+    assert not any(phase is Phase.WHERE for phase, _ in keyboard.typed)  # the camera could always tell
+    assert "I saw a yellow chip land in column 3." in said and "I saw your yellow chip land in column" in said
     expected = {0: "it's a draw", g.person: "You win: four", g.robot: "I win: four"}[outcome]
     assert expected in said
-    seen = robot.look().board
-    assert seen == g.board
+    assert robot.look().board == g.board == robot.station.chips.read_board(robot.context)
 
 
 def test_garbage_ctrl_c_and_eof_at_each_phase_end_cleanly(robot: Any, tmp_path: Path) -> None:
@@ -176,8 +179,9 @@ def test_garbage_ctrl_c_and_eof_at_each_phase_end_cleanly(robot: Any, tmp_path: 
 
     # 1. teaching, with garbage, full and off-board columns and Ctrl-C in every phase; EOF at the end
     script = {
-        Phase.PLAYERS: garbage + ["7", "two"],
-        Phase.TURNS: garbage + ["n", "y"],
+        Phase.PLAYERS: garbage + ["two"],
+        Phase.TURNS: garbage + ["n"],
+        Phase.OTHER_GAME: garbage + ["y"],
         Phase.DEMONSTRATE: garbage + ["9", "r -1", "done", "0", "0", "0", "0", "0", "0", "0", "clear",
                                       "undo", "3", "r 3", "undo", "3", "3", "3", "show", "done"],
         Phase.SEEN: garbage + ["y"],
@@ -189,8 +193,8 @@ def test_garbage_ctrl_c_and_eof_at_each_phase_end_cleanly(robot: Any, tmp_path: 
     said = "\n".join(d.transcript)
     assert code == 0 and d.finished
     assert "Column 0 is full" in said and "Column 9 is off the board" in said
-    assert "I can only play two-player turn-taking games on this board for now" in said
-    assert said.count("Do you want to stop now?") >= 7
+    assert TWO_TAKING_TURNS in said
+    assert said.count("Do you want to stop now?") >= 8
     first = rules_path.read_bytes()
     assert agree(RuleSet.load(rules_path), COLUMN_TRUTH, n=300)
 

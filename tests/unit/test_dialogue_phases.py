@@ -1,8 +1,8 @@
 """The dialogue's phase machine: every phase, every kind of answer, with a body in pure Python.
 
 The learner and the engine are the real ones; only the body is fake (a board
-in memory that its camera reads back and its arm always reaches), so the
-whole conversation runs in the unit half, without Drake.
+in memory that its camera reads back and its arm always reaches, with faults to
+order), so the whole conversation runs in the unit half, without Drake.
 """
 from __future__ import annotations
 
@@ -14,7 +14,8 @@ from pathlib import Path
 import pytest
 from fake_body import FakeBody, MoveReport
 
-from c4drake.game.board import YELLOW, Board
+from c4drake.game.board import RED, YELLOW, Board
+from c4drake.game.gametree import GameTree
 from c4drake.game.rules import RuleSet, standard
 from c4drake.learn.teacher import SimulatedTeacher, same_meaning
 from dialogue.body import Body
@@ -23,6 +24,7 @@ from dialogue.core import Dialogue
 from dialogue.person import SimulatedPerson, run_scripted
 from dialogue.phases import PHASES
 from dialogue.progress import progress_path
+from dialogue.teaching import OTHER_GAME_QUESTION, TWO_TAKING_TURNS
 
 COLUMN_TRUTH = RuleSet([standard().conditions[1]])  # four in a column, both colours
 DEMO = Board.from_text(["......."] * 2 + ["...Y..."] * 4)
@@ -34,9 +36,18 @@ def settings_in(tmp_path: Path, pictures: bool = True, budget: int = 15) -> Sett
                     pictures_dir=tmp_path / "pictures", picture_width=16, time_limit=0.05, seed=0)
 
 
+def where_it_is(d: Dialogue) -> str:
+    """What a person looking at the fake body's board says when asked where the chip went."""
+    assert d.pending is not None and isinstance(d.body, FakeBody)
+    changed = [c for c in range(d.body.board.columns) if d.body.board.heights[c] != d.pending.before.heights[c]]
+    return str(changed[0]) if changed else "none"
+
+
 def truthful(d: Dialogue) -> str:
     """A person holding the column rule: shows four yellow chips in column 3, answers truly, stacks column 0."""
     p = d.phase
+    if p is Phase.WHERE:
+        return where_it_is(d)
     if p is Phase.DEMONSTRATE:
         return "done" if d.demo_board == DEMO else "3"
     if p is Phase.SEEN:
@@ -50,8 +61,8 @@ def truthful(d: Dialogue) -> str:
     if p is Phase.MOVE:
         assert d.game is not None
         return str(d.game.board.legal_moves()[0])
-    return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.ANOTHER: "n", Phase.PLAY_OFFER: "y", Phase.LEVEL: "1",
-            Phase.STARTER: "me", Phase.AGAIN: "n", Phase.QUIT_ASK: "n", Phase.RESUME: "y"}[p]
+    return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.OTHER_GAME: "y", Phase.ANOTHER: "n", Phase.PLAY_OFFER: "y",
+            Phase.LEVEL: "1", Phase.STARTER: "me", Phase.AGAIN: "n", Phase.QUIT_ASK: "n", Phase.RESUME: "y"}[p]
 
 
 def type_in(d: Dialogue, line: str) -> None:
@@ -86,19 +97,28 @@ def stopped_mid_questions(tmp_path: Path) -> None:
 
 
 def at(phase: Phase, tmp_path: Path) -> Dialogue:
-    """``phase`` reached the way a person gets there; the quit question asked from 'another way?'."""
+    """``phase`` reached the way a person gets there; the quit question asked from 'another way?',
+    the other-game offer after 'players do not take turns', where-is-the-chip after a first
+    demonstration chip the camera could not see."""
     if phase is Phase.RESUME:
         stopped_mid_questions(tmp_path)
     if phase is Phase.QUIT_ASK:
         d = dialogue_at(Phase.ANOTHER, tmp_path)
         d.handle("quit")
         return d
+    if phase is Phase.OTHER_GAME:
+        d = dialogue_at(Phase.TURNS, tmp_path)
+        d.handle("n")
+        return d
+    if phase is Phase.WHERE:
+        return dialogue_at(phase, tmp_path, body=FakeBody(hidden={1}))
     return dialogue_at(phase, tmp_path)
 
 
 # what y and n do in each phase (a free-text phase reads them as junk and stays)
 YES_NO = {
-    Phase.TURNS: (Phase.DEMONSTRATE, Phase.TURNS),
+    Phase.TURNS: (Phase.DEMONSTRATE, Phase.OTHER_GAME),
+    Phase.OTHER_GAME: (Phase.DEMONSTRATE, Phase.DONE),
     Phase.SEEN: (Phase.QUESTION, Phase.DEMONSTRATE),
     Phase.QUESTION: (Phase.QUESTION, Phase.QUESTION),  # the next question (or the rule stated back)
     Phase.STATE_BACK: (Phase.ANOTHER, Phase.DEMONSTRATE),
@@ -112,7 +132,7 @@ TAUGHT = {Phase.ANOTHER, Phase.PLAY_OFFER, Phase.LEVEL, Phase.STARTER, Phase.MOV
 MID_QUESTIONS = {Phase.QUESTION, Phase.STATE_BACK, Phase.RESUME}
 KINDS = {"yes": ["y"], "no": ["n"], "junk": ["blah"], "empty": [""], "help": ["help"],
          "quit, stop": ["quit", "y"], "quit, go on": ["quit", "n"], "ctrl-c, go on": [CTRL_C, "n"],
-         "ctrl-c twice": [CTRL_C, CTRL_C], "eof": [EOF]}
+         "ctrl-c twice": [CTRL_C, CTRL_C], "eof": [EOF], "why": ["why"]}
 ASKING = [p for p in Phase if p is not Phase.DONE]
 
 
@@ -160,6 +180,10 @@ def test_every_kind_of_answer_in_every_phase(phase: Phase, kind: str, tmp_path: 
         assert len(d.transcript) > going_on + 1  # and the question again
     if phase is Phase.QUESTION and kind in ("yes", "no"):
         assert d.asked == asked + 1 or d.phase is Phase.STATE_BACK
+    if phase is Phase.QUESTION and kind == "why":
+        assert d.asked == asked and d.question is not None and d.learner is not None
+        assert f"Baxter: Your demonstration is this branch of the game tree: {d.learner.demo_branch}" in text
+        assert all(f"  {call}" in d.transcript for call in d.question.calls)
     if kind in ("quit, stop", "ctrl-c twice", "eof"):
         check_kept(d, phase)
 
@@ -219,33 +243,132 @@ def test_the_demonstration_board_refuses_what_cannot_be_dropped(tmp_path: Path) 
     assert d.demo_board == Board.from_text(["......."] * 5 + ["..Y...."]) == d.body.board
 
 
-def test_a_camera_misread_is_corrected_by_the_typed_chips(tmp_path: Path) -> None:
-    d = dialogue_at(Phase.SEEN, tmp_path, body=FakeBody(misread=1))
-    assert d.seen != d.demo_board and "That is not what I expected" in "\n".join(d.transcript)
+def test_a_camera_misread_at_the_end_is_corrected_by_the_board_seen_chip_by_chip(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.SEEN, tmp_path, body=FakeBody(misread={5}))  # four drops, each looked at; then 'done'
+    assert d.seen != d.demo_board and "Baxter: That is not the board I saw chip by chip." in d.transcript
     d.handle("n")
     assert d.phase is Phase.SEEN and d.seen == d.demo_board
     d.handle("y")
     assert d.phase is Phase.QUESTION
 
 
-def test_chips_that_bounce_or_miss_are_said(tmp_path: Path) -> None:
+def test_chips_that_bounce_or_miss_are_where_the_camera_saw_them(tmp_path: Path) -> None:
     d = dialogue_at(Phase.DEMONSTRATE, tmp_path, body=FakeBody(bounce=1, miss=1))
     d.handle("3")
+    assert d.phase is Phase.WHERE
+    assert "Baxter: I can't tell where the yellow chip went: I see no new chip on the board." in d.transcript
+    d.handle("none")
+    assert d.phase is Phase.DEMONSTRATE and d.drops == []
     d.handle("3")
-    said = "\n".join(d.transcript)
-    assert "That chip did not land in the board (column 3)" in said
-    assert "The chip bounced into column 4 instead of 3." in said
-    assert [drop.column for drop in d.drops] == [4]
+    assert "Baxter: I saw the yellow chip land in column 4, not in column 3." in d.transcript
+    assert [drop.column for drop in d.drops] == [4] and d.demo_board == d.body.board
+
+
+def test_a_demonstration_chip_the_camera_cannot_see_is_looked_for_again_or_placed_by_the_person(
+        tmp_path: Path) -> None:
+    d = dialogue_at(Phase.DEMONSTRATE, tmp_path, body=FakeBody(hidden={1, 2, 3}))
+    d.handle("r 2")
+    said = d.transcript[-2:]
+    assert said[0] == ("Baxter: I can't tell where the red chip went: my camera is not sure what it sees "
+                       "(something covers part of the board).")
+    assert said[1].startswith("Baxter: Where is the red chip you dropped into column 2? Type the column")
+    for line in ("again", "blah", "", "9"):  # still hidden; not an answer; not a column on the board
+        d.handle(line)
+        assert d.phase is Phase.WHERE, line
+    assert "Baxter: Column 9 is off the board: columns are 0 to 6." in d.transcript
+    d.handle("2")
+    assert d.phase is Phase.DEMONSTRATE and "Baxter: All right: the red chip is in column 2." in d.transcript
+    d.handle("3")  # look 3: hidden, then look 4 sees it
+    d.handle("again")
+    assert "Baxter: I saw a yellow chip land in column 3." in d.transcript
+    assert d.demo_board == Board.from_text(["......."] * 5 + ["..RY..."]) == d.body.board
+
+
+def test_an_undo_the_camera_cannot_check_empties_the_board(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.DEMONSTRATE, tmp_path, body=FakeBody(hidden={3}))
+    d.handle("3")
+    d.handle("4")
+    d.handle("undo")  # look 3
+    assert d.demo_board.is_empty() and d.drops == [] and d.body.board.is_empty()
+    assert ("Baxter: I took back the yellow chip in column 4, but I am not sure what I see (something covers part "
+            "of the board), so I emptied the board: please drop your chips again.") in d.transcript
+
+
+def in_a_game(tmp_path: Path) -> tuple[Dialogue, FakeBody]:
+    """A game under way, the person to move."""
+    d = dialogue_at(Phase.MOVE, tmp_path)
+    assert isinstance(d.body, FakeBody)
+    return d, d.body
+
+
+def test_a_move_the_camera_cannot_tell_is_asked_about_before_the_robot_plays(tmp_path: Path) -> None:
+    d, body = in_a_game(tmp_path)
+    body.hidden = {body.looks + 1}
+    d.handle("5")
+    assert d.phase is Phase.WHERE and body.board.count(RED) == 0  # the robot waits
+    assert d.transcript[-1].startswith("Baxter: Where is your yellow chip (you dropped it into column 5)?")
+    d.handle("5")
+    assert "Baxter: All right: your yellow chip is in column 5." in d.transcript
+    assert "Baxter: The board, with that chip where you told me:" in d.transcript
+    assert d.phase is Phase.MOVE and body.board.count(RED) == 1 and d.game.board == body.board
+
+    body.misread = {body.looks + 1}  # a red chip too many: a change one yellow chip cannot make
+    d.handle("5")
+    assert ("Baxter: I can't tell where the yellow chip went: the board changed in 2 places, which one yellow "
+            "chip cannot do.") in d.transcript
+    d.handle("again")
+    assert "Baxter: I saw your yellow chip land in column 5." in d.transcript and d.game.board == body.board
+
+    body.miss = 1
+    d.handle("6")
+    d.handle(where_it_is(d))
+    assert d.transcript[-1].startswith("Baxter: Then please drop your yellow chip again.")
+    assert d.phase is Phase.MOVE and d.game.board == body.board and d.game.board.heights[6] == 0
+
+
+def test_the_robots_own_chip_is_asked_about_when_the_camera_cannot_tell(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.STARTER, tmp_path)
+    body = d.body
+    assert isinstance(body, FakeBody)
+    body.hidden = {body.looks + 1}
+    d.handle("you")  # the robot starts; its camera is not sure after its move
+    assert d.phase is Phase.WHERE and d.transcript[-1].startswith("Baxter: Where is my yellow chip (I aimed at")
+    d.handle("again")
+    assert d.phase is Phase.MOVE and d.game.board == body.board and d.game.board.count(YELLOW) == 1
+    assert d.transcript[-1] == "Baxter: Your move: which column?"
 
 
 def test_a_failed_arm_move_is_finished_by_the_person(tmp_path: Path) -> None:
-    body = FakeBody(arm_fails=1)
+    body = FakeBody(arm_fails=1, slips=2)
     d = dialogue_at(Phase.STARTER, tmp_path, body=body)
+    body.hidden = {body.looks + 2}  # the camera is not sure about the chip the person drops for the robot
     d.handle("you")
     said = "\n".join(d.transcript)
-    assert "Oops: the chip slipped off the gripper." in said and "(you drop my yellow chip into column" in said
+    assert said.count("My suction cup did not take hold of my chip in the feeder, so I planned the pick again.") == 2
+    assert "Oops: I could not take hold of my chip in the feeder in 3 tries; please put it back" in said
+    assert "(you drop my yellow chip into column" in said
+    assert d.phase is Phase.WHERE
+    d.handle(where_it_is(d))
     assert d.phase is Phase.MOVE and d.game is not None and d.game.board == body.board
-    assert d.game.board.count(YELLOW) == 1
+    assert d.game.board.count(YELLOW) == 1 and "Baxter: All right: my chip is in column" in "\n".join(d.transcript)
+
+
+def test_other_games_are_told_what_this_board_supports_and_offered_a_way_on(tmp_path: Path) -> None:
+    d = dialogue_at(Phase.PLAYERS, tmp_path)
+    d.handle("3 players")
+    assert d.phase is Phase.OTHER_GAME and d.tree is None
+    assert d.transcript[-2:] == [f"Baxter: {TWO_TAKING_TURNS}", f"Baxter: {OTHER_GAME_QUESTION}"]
+    d.handle("y")
+    assert d.phase is Phase.DEMONSTRATE and d.tree == GameTree(2, True, 7, 6)
+    while d.phase is not Phase.QUESTION:
+        d.handle(truthful(d))
+    assert d.learner is not None and d.learner.tree is d.tree
+
+    d = dialogue_at(Phase.TURNS, tmp_path / "again")
+    d.handle("n")
+    assert d.phase is Phase.OTHER_GAME and d.tree is None
+    d.handle("n")
+    assert d.finished and "this board is for two players taking turns" in d.transcript[-1]
 
 
 def test_a_game_is_refereed_to_its_end_and_again(tmp_path: Path) -> None:
@@ -298,7 +421,7 @@ def test_a_fault_is_said_and_the_question_asked_again(tmp_path: Path) -> None:
     assert d.phase is Phase.MOVE and len(RuleSet.load(tmp_path / "rules.json").conditions) == 1
 
     class BrokenArm(FakeBody):
-        def robot_move(self, column: int, colour: int) -> MoveReport:
+        def robot_move(self, board: Board, column: int, colour: int) -> MoveReport:
             raise RuntimeError("the arm is stuck")
 
     d = dialogue_at(Phase.STARTER, tmp_path / "again", body=BrokenArm())
