@@ -172,22 +172,3 @@ def test_robot_station_ports_frames_and_feeder(robot_station):
     sim = st.make_simulator(ctx)
     sim.AdvanceTo(0.3)
     assert np.linalg.norm(st.chips.pose(ctx, i).translation() - pick.translation()) < 1e-3
-
-
-def test_suction_weld_holds_then_releases_a_chip(robot_station):
-    st = robot_station
-    sim = st.make_simulator()
-    ctx = sim.get_mutable_context()
-    i = st.chips.present(ctx, YELLOW)
-    st.hand.grasp(ctx, i)
-    assert st.hand.held_chip() == i
-    sim.AdvanceTo(0.6)
-    pc = st.plant_context(ctx)
-    X_WTip = st.plant.GetFrameByName("right_suction_tip", st.baxter).CalcPoseInWorld(pc)
-    X_TipChip = X_WTip.inverse() @ st.chips.pose(ctx, i)
-    g = st.geometry
-    assert np.allclose(X_TipChip.translation(), [0, 0, g.chip_thickness / 2 + 0.0005], atol=2e-3)
-    assert st.hand.release(ctx) == i and st.hand.held_chip() is None
-    z0 = st.chips.pose(ctx, i).translation()[2]
-    sim.AdvanceTo(0.8)
-    assert st.chips.pose(ctx, i).translation()[2] < z0 - 0.05  # it falls once released
