@@ -14,15 +14,17 @@ from __future__ import annotations
 import abc
 import enum
 import random
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
 
 from c4drake.game.board import NAME, Board
 from c4drake.game.gametree import GameTree
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.game_runner import seen_drop
 from c4drake.learn.learner import ConditionLearner, Question
+from c4drake.learn.questions import Lesson
+from c4drake.learn.symmetry import Proposal
 from c4drake.search.engine import Engine
 from c4drake.search.levels import Level, parse_level
 
@@ -43,9 +45,14 @@ class Phase(enum.Enum):
     OTHER_GAME = "a game I can learn?"
     DEMONSTRATE = "show me a way to win"
     SEEN = "check what I saw"
+    WHOSE = "whose way is it?"
     QUESTION = "questions"
     STATE_BACK = "check what I learned"
-    ANOTHER = "another way to win?"
+    KEEP_ANYWAY = "keep it anyway?"
+    IMAGE = "other shapes too?"
+    IMAGE_BACK = "check another shape"
+    ANOTHER = "another way?"
+    LOSE_OFFER = "a way to lose?"
     PLAY_OFFER = "shall we play?"
     LEVEL = "choose a level"
     STARTER = "who starts"
@@ -111,6 +118,11 @@ class Conversation(abc.ABC):
         self.saved_to: Path | None = None
         # teaching
         self.tree: GameTree | None = None  # the game the pre-win answers set up
+        self.asks = "win"  # the ways being taught: to win, then to lose
+        self.lesson: Lesson | None = None  # what the demonstration under way shows (whose way, win or loss)
+        self.elsewhere = False  # the demonstration asked for shows the same way somewhere else
+        self.proposal: Proposal | None = None  # the symmetric images being asked about
+        self.images: list[tuple[Condition, Board]] = []  # images the person said win, to confirm one by one
         self.drops: list[Drop] = []
         self.demo_board = Board()
         self.seen: Board | None = None
@@ -151,6 +163,16 @@ class Conversation(abc.ABC):
         picture = self.pictures.take(board, stem, reuse)
         self.say(self.pictures.beside(picture, beside_it))
         self.robot(f"(picture saved to {picture.path})")
+
+    def show_question(self, q: Question, stem: str, again: bool = False) -> None:
+        """A question's board (a picture when pictures are on), what changed from the demonstration, the question."""
+        if self.settings.pictures:
+            self.show_picture(q.board, f"{stem}-{self.asked:02d}", q.board, reuse=again)
+        else:
+            self.show_board(q.board)
+        if q.change and not again:
+            self.robot(f"Question {self.asked}: {q.change}.".replace("..", "."))
+        self.robot(q.text)
 
     def finish(self, words: str) -> None:
         self.robot(words)

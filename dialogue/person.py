@@ -8,9 +8,9 @@ answer is what an honest person holding those rules would give.
 from __future__ import annotations
 
 import random
-from typing import Callable
+from collections.abc import Callable
 
-from c4drake.game.board import RED, Board
+from c4drake.game.board import RED, YELLOW, Board
 from c4drake.game.rules import RuleSet
 from c4drake.learn.teacher import SimulatedTeacher
 from c4drake.search.engine import Engine
@@ -38,12 +38,19 @@ class SimulatedPerson:
         self.rng = random.Random(seed)
         self.queue: list[str] = []
         self.demo: Board | None = None
+        self.elsewhere: Board | None = None  # the board shown for "the same way somewhere else"
         self.starts = 0
         self.looked_again = False  # asked where a chip is: looking again first, then the column typed
         self._engine: Engine | None = None
 
-    def _demonstrate(self, learned: RuleSet | None) -> Board | None:
-        return self.teacher.demonstrate(learned)
+    def _demonstrate(self, d: Dialogue) -> Board | None:
+        """The board of the next way (to win or to lose, as the robot asks) the teacher shows, or the same
+        way somewhere else when the robot asks for that."""
+        if d.elsewhere:
+            assert d.learner is not None
+            return self.teacher.show_elsewhere(d.learner.revision.seen_cells())
+        shown = self.teacher.show(d.rules, d.asks)
+        return None if shown is None else shown.board
 
     def reply(self, d: Dialogue) -> str:
         p = d.phase
@@ -59,28 +66,43 @@ class SimulatedPerson:
             return "again" if self.looked_again else str(d.pending.column)
         if p is Phase.DEMONSTRATE:
             if not self.queue:
-                if self.demo is None:
-                    self.demo = self._demonstrate(d.rules)
-                if self.demo is None:
+                if d.elsewhere and self.elsewhere is None:
+                    self.elsewhere = self._demonstrate(d)
+                    if self.elsewhere is None:
+                        return "none"
+                elif not d.elsewhere and self.demo is None:
+                    self.demo = self._demonstrate(d)
+                board = self.elsewhere if d.elsewhere else self.demo
+                if board is None:
                     return "quit"
-                if d.demo_board.is_empty():
-                    self.queue = drop_lines(self.demo) + ["done"]
-                else:
-                    self.queue = ["clear"] + drop_lines(self.demo) + ["done"]
+                self.queue = ([] if d.demo_board.is_empty() else ["clear"]) + drop_lines(board) + ["done"]
             return self.queue.pop(0)
         if p is Phase.SEEN:
-            return "y" if d.seen == self.demo else "n"
-        if p is Phase.QUESTION:
+            seen_ok = d.seen == (self.elsewhere if d.elsewhere else self.demo)
+            if seen_ok and d.elsewhere:
+                self.elsewhere = None  # shown: another "somewhere else" is a new board
+            return "y" if seen_ok else "n"
+        if p is Phase.WHOSE:
+            assert self.teacher.shown is not None
+            return "y" if self.teacher.shown[1].player == YELLOW else "n"
+        if p in (Phase.QUESTION, Phase.IMAGE):
             q = d.question
             assert q is not None
-            return "y" if self.teacher.is_win(q.board, q.player) else "n"
+            return "y" if self.teacher.answer(q.board, q.player, q.asks) else "n"
         if p is Phase.STATE_BACK:
             assert d.condition is not None and d.example is not None
             ok = self.teacher.confirm(d.condition, d.example)
             self.demo = None
             return "y" if ok else "n"
-        if p is Phase.ANOTHER:
-            self.demo = self._demonstrate(d.rules)
+        if p is Phase.KEEP_ANYWAY:
+            return "y"  # nothing is lost: the most likely reading is kept, as the session does
+        if p is Phase.IMAGE_BACK:
+            cond, board = d.images[0]
+            return "y" if self.teacher.confirm(cond, board) else "n"
+        if p in (Phase.ANOTHER, Phase.LOSE_OFFER):
+            asks = "loss" if p is Phase.LOSE_OFFER else d.asks
+            shown = self.teacher.show(d.rules, asks)
+            self.demo = None if shown is None else shown.board
             return "y" if self.demo is not None else "n"
         if p is Phase.PLAY_OFFER:
             return "y" if self.games > 0 else "n"

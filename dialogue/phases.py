@@ -12,13 +12,15 @@ handler (in `dialogue.teaching` or `dialogue.playing`).
 """
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import partial
-from typing import Callable, Mapping
 
-from . import playing, teaching
+from c4drake.game.board import RED, YELLOW
+
+from . import images, learning, playing, resume, teaching
 from .conversation import Conversation, Phase
-from .words import command, yes_no
+from .words import WHY_WORDS, command, yes_no
 
 Action = Callable[[Conversation], None]
 Handler = Callable[[Conversation, str], None]
@@ -126,29 +128,53 @@ PHASES: dict[Phase, Step] = {
                      junk=please("shall we teach me a game for two players who take turns?")),
         help=f"{teaching.TWO_TAKING_TURNS} Answer y to teach me one, n to stop."),
     Phase.DEMONSTRATE: Step(
-        ask=teaching.ask_for_demonstration, answer=teaching.on_demonstrate,
+        ask=teaching.ask_for_demonstration, answer=learning.on_demonstrate,
         prompt="you (column, r column, undo, done)> ", help=teaching.demonstration_help),
     Phase.SEEN: Step(
         ask=teaching.ask_seen,
-        answer=YesNo(yes=teaching.seen_right, no=teaching.seen_wrong, junk=please("is that what is on the board?"))),
+        answer=YesNo(yes=learning.seen_right, no=teaching.seen_wrong, junk=please("is that what is on the board?"))),
+    Phase.WHOSE: Step(
+        ask=learning.ask_whose,
+        answer=YesNo(yes=partial(learning.whose_is, player=YELLOW), no=partial(learning.whose_is, player=RED),
+                     junk=lambda d: please(learning.whose_question(d))),
+        help="Answer y if the board shows a way for yellow (the chips of the first player), n if it is red's."),
     Phase.QUESTION: Step(
-        ask=teaching.ask_question_again,
-        answer=YesNo(yes=partial(teaching.answer_question, yes=True), no=partial(teaching.answer_question, yes=False),
-                     junk=lambda d: please(teaching.question_text(d)),
-                     also=dict.fromkeys(teaching.WHY_WORDS, teaching.explain_question)),
-        help="Look at the picture and answer y if it is a win for that colour, n if not (one key is enough); "
-             "'why' shows how I made this board from your demonstration."),
+        ask=learning.ask_question_again,
+        answer=YesNo(yes=partial(learning.answer_question, yes=True), no=partial(learning.answer_question, yes=False),
+                     junk=lambda d: please(learning.question_text(d)),
+                     also=dict.fromkeys(WHY_WORDS, learning.explain_question)),
+        help="Look at the picture and answer y if the question holds for that colour, n if not (one key is "
+             "enough); 'why' shows how I made this board from your demonstration."),
     Phase.STATE_BACK: Step(
-        ask=teaching.state_back,
-        answer=YesNo(yes=teaching.keep_rule, no=teaching.try_again,
-                     junk=please("is that the way to win you showed me?"))),
+        ask=learning.state_back,
+        answer=YesNo(yes=learning.keep_rule, no=learning.revise,
+                     junk=please("is that the rule you showed me?")),
+        help="Answer y if that is the rule, n if any part of it is wrong: I will then look for the wrong part."),
+    Phase.KEEP_ANYWAY: Step(
+        ask=learning.ask_keep_anyway,
+        answer=YesNo(yes=learning.keep_rule, no=learning.try_again,
+                     junk=please("shall I keep the rule as I have it?"))),
+    Phase.IMAGE: Step(
+        ask=learning.ask_question_again,
+        answer=YesNo(yes=partial(images.answer_image, yes=True), no=partial(images.answer_image, yes=False),
+                     junk=lambda d: please(learning.question_text(d)),
+                     also=dict.fromkeys(WHY_WORDS, learning.explain_question)),
+        help="Look at the picture: answer y if the board is what the question says for that colour, n if not."),
+    Phase.IMAGE_BACK: Step(
+        ask=images.ask_image_back,
+        answer=YesNo(yes=images.keep_image, no=images.drop_image, junk=lambda d: please(images.image_text(d)))),
     Phase.ANOTHER: Step(
-        ask="Is there another way to win?",
-        answer=YesNo(yes=teaching.start_demonstration, no=begins(Phase.PLAY_OFFER),
-                     junk=please("is there another way to win?"))),
+        ask=learning.ask_another,
+        answer=YesNo(yes=teaching.start_demonstration, no=learning.no_other_way,
+                     junk=lambda d: please(f"is there another way to {learning.way(d)}?"))),
+    Phase.LOSE_OFFER: Step(
+        ask="Is there a way to lose?",
+        answer=YesNo(yes=learning.show_a_way_to_lose, no=begins(Phase.PLAY_OFFER),
+                     junk=please("is there a way to lose?")),
+        help="Answer y if making some pattern loses the game (in a house rule, say), n if not."),
     Phase.RESUME: Step(
-        ask=teaching.ask_resume,
-        answer=YesNo(yes=teaching.go_on_from_last_time, no=teaching.start_afresh,
+        ask=resume.ask_resume,
+        answer=YesNo(yes=resume.go_on_from_last_time, no=resume.start_afresh,
                      junk=please("shall we go on from where we stopped?"))),
     # playing
     Phase.PLAY_OFFER: Step(

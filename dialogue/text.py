@@ -1,7 +1,7 @@
 """Boards as terminal text: coloured letters, and two blocks of text side by side."""
 from __future__ import annotations
 
-from typing import Iterable
+from collections.abc import Iterable
 
 from c4drake.game.board import Board
 

@@ -194,6 +194,10 @@ class ConditionLearner:
         """The person's answer to "Can you show me the same win somewhere else?"."""
         return self.revision.shown_elsewhere(board)
 
+    def no_other_place(self) -> None:
+        """The person's "no" to "Can you show me the same win somewhere else?": ask about places instead."""
+        self.revision.wants_place = False
+
     # -- results ----------------------------------------------------------------------------
     def _reading(self) -> Reading:
         t, w, s = self.vs.pick(general=False)

@@ -160,7 +160,7 @@ class _Session:
         board = self.teacher.show_elsewhere(learner.revision.seen_cells())
         if board is None:
             self.say("Teacher: No, there is no other place.")
-            learner.revision.wants_place = False
+            learner.no_other_place()
             return
         self.say("Teacher: (drops chips) I am done.\n" + "\n".join(board.to_text()))
         self.report["demonstrations"] += 1

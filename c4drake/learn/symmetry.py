@@ -16,8 +16,8 @@ branch by the game tree's operations (:class:`~c4drake.learn.composer.Composer`)
 """
 from __future__ import annotations
 
+from collections.abc import Callable, Generator, Sequence
 from dataclasses import dataclass, field
-from typing import Callable, Sequence
 
 from c4drake.game.board import EMPTY, Board
 from c4drake.game.rules import Condition, RuleSet
@@ -159,17 +159,18 @@ def image_condition(img: Image, source: Condition, lesson: Lesson) -> Condition:
     return Condition(name, img.cells, img.anchors, source.players, extra)
 
 
-def propose(source: Condition, lesson: Lesson, demo: Board, composer_for: Callable[[RuleSet], Composer],
-            known: RuleSet, ask: Callable[[Question], bool]) -> Symmetry:
-    """Ask about ``source``'s images (module docstring) with ``ask``; the images the person
-    confirms come back as conditions. ``known`` holds every rule known so far, ``source`` too;
-    ``composer_for(rules)`` makes boards that none of ``rules`` already decides."""
+def proposing(source: Condition, lesson: Lesson, demo: Board, composer_for: Callable[[RuleSet], Composer],
+              known: RuleSet) -> Generator[Question, bool, Symmetry]:
+    """The questions about ``source``'s images (module docstring), one at a time: each is
+    yielded and the person's answer sent back; the images confirmed come back as conditions.
+    ``known`` holds every rule known so far, ``source`` too; ``composer_for(rules)`` makes
+    boards that none of ``rules`` already decides."""
     rows, columns = demo.rows, demo.columns
     out = Symmetry(source, lesson)
     pending = [img for img in images(source, columns)
                if not any(_same_shape(img, c) for c in known.conditions)]
 
-    def settle(group: list[Image]) -> None:
+    def settle(group: list[Image]) -> Generator[Question, bool, None]:
         if not group:
             return
         rules = RuleSet(known.conditions + out.found, rows, columns)
@@ -177,10 +178,10 @@ def propose(source: Condition, lesson: Lesson, demo: Board, composer_for: Callab
         if q is None:  # they do not fit on one board: two smaller groups
             if len(group) > 1:
                 half = (len(group) + 1) // 2
-                settle(group[:half])
-                settle(group[half:])
+                yield from settle(group[:half])
+                yield from settle(group[half:])
             return
-        yes = ask(q)
+        yes = yield q
         out.asked.append((SymmetryQuestion(tuple(group), q), yes))
         if not yes:
             return  # a "no" settles every image on the board
@@ -189,14 +190,47 @@ def propose(source: Condition, lesson: Lesson, demo: Board, composer_for: Callab
             return
         before = len(out.found)
         for img in group[:-1]:
-            settle([img])
+            yield from settle([img])
         if len(out.found) == before:  # none of the others won, so the "yes" was for the last one
             out.add(group[-1], q.board)
         else:
-            settle(group[-1:])
+            yield from settle(group[-1:])
 
-    settle(pending)
+    yield from settle(pending)
     return out
+
+
+class Proposal:
+    """The proposals after one confirmed condition, asked one at a time (the dialogue waits for
+    each answer): ``question`` is the one to ask, None once ``result`` is known."""
+
+    def __init__(self, steps: Generator[Question, bool, Symmetry]) -> None:
+        self._steps = steps
+        self.question: Question | None = None
+        self.result: Symmetry | None = None
+        self._advance(lambda: next(self._steps))
+
+    def answer(self, yes: bool) -> None:
+        """The person's answer to ``question``."""
+        if self.question is None:
+            raise ValueError("no symmetry question is waiting for an answer")
+        self._advance(lambda: self._steps.send(bool(yes)))
+
+    def _advance(self, step: Callable[[], Question]) -> None:
+        try:
+            self.question = step()
+        except StopIteration as done:
+            self.question, self.result = None, done.value
+
+
+def propose(source: Condition, lesson: Lesson, demo: Board, composer_for: Callable[[RuleSet], Composer],
+            known: RuleSet, ask: Callable[[Question], bool]) -> Symmetry:
+    """Every question of :func:`proposing` asked at once with ``ask``."""
+    proposal = Proposal(proposing(source, lesson, demo, composer_for, known))
+    while proposal.question is not None:
+        proposal.answer(ask(proposal.question))
+    assert proposal.result is not None
+    return proposal.result
 
 
 def _same_shape(img: Image, cond: Condition) -> bool:

@@ -113,8 +113,11 @@ def truthful(truth: RuleSet) -> Reply:
     """Answers from the truth rule file, confirms only a rule that agrees with it, plays one game."""
 
     def reply(d: Dialogue) -> str:
-        if d.phase is Phase.QUESTION:
+        if d.phase in (Phase.QUESTION, Phase.IMAGE):
             return "y" if truth.is_win(d.question.board, d.question.player) else "n"
+        if d.phase is Phase.IMAGE_BACK:
+            return "y" if any(same_meaning(d.images[0][0], c, truth.rows, truth.columns)
+                              for c in truth.conditions) else "n"
         if d.phase is Phase.SEEN:
             return "y" if d.seen == d.demo_board else "n"
         if d.phase is Phase.STATE_BACK:
@@ -125,6 +128,7 @@ def truthful(truth: RuleSet) -> Reply:
         if d.phase is Phase.WHERE:  # where the chip was dropped
             return str(d.pending.column)
         return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.OTHER_GAME: "y", Phase.ANOTHER: "n", Phase.PLAY_OFFER: "y",
+                Phase.LOSE_OFFER: "n", Phase.WHOSE: "y", Phase.KEEP_ANYWAY: "y",
                 Phase.LEVEL: "1", Phase.STARTER: "me", Phase.AGAIN: "n", Phase.QUIT_ASK: "n",
                 Phase.RESUME: "y"}.get(d.phase, "<EOF>")
 

@@ -52,16 +52,19 @@ def truthful(d: Dialogue) -> str:
         return "done" if d.demo_board == DEMO else "3"
     if p is Phase.SEEN:
         return "y" if d.seen == d.demo_board else "n"
-    if p is Phase.QUESTION:
+    if p in (Phase.QUESTION, Phase.IMAGE):
         assert d.question is not None
         return "y" if COLUMN_TRUTH.is_win(d.question.board, d.question.player) else "n"
+    if p is Phase.IMAGE_BACK:
+        return "y" if any(same_meaning(d.images[0][0], c, 6, 7) for c in COLUMN_TRUTH.conditions) else "n"
     if p is Phase.STATE_BACK:
         assert d.condition is not None
         return "y" if same_meaning(d.condition, COLUMN_TRUTH.conditions[0], 6, 7) else "n"
     if p is Phase.MOVE:
         assert d.game is not None
         return str(d.game.board.legal_moves()[0])
-    return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.OTHER_GAME: "y", Phase.ANOTHER: "n", Phase.PLAY_OFFER: "y",
+    return {Phase.PLAYERS: "2", Phase.TURNS: "y", Phase.OTHER_GAME: "y", Phase.ANOTHER: "n", Phase.LOSE_OFFER: "n",
+            Phase.WHOSE: "y", Phase.KEEP_ANYWAY: "y", Phase.PLAY_OFFER: "y",
             Phase.LEVEL: "1", Phase.STARTER: "me", Phase.AGAIN: "n", Phase.QUIT_ASK: "n", Phase.RESUME: "y"}[p]
 
 
@@ -112,6 +115,24 @@ def at(phase: Phase, tmp_path: Path) -> Dialogue:
         return d
     if phase is Phase.WHERE:
         return dialogue_at(phase, tmp_path, body=FakeBody(hidden={1}))
+    if phase is Phase.WHOSE:  # a demonstration with chips of both colours
+        d = dialogue_at(Phase.DEMONSTRATE, tmp_path)
+        for line in ("r 0", "3", "3", "3", "3", "done", "y"):
+            d.handle(line)
+        return d
+    if phase is Phase.KEEP_ANYWAY:  # every rule stated back refused until nothing is left to ask
+        d = dialogue_at(Phase.STATE_BACK, tmp_path)
+        for _ in range(100):
+            if d.phase is Phase.KEEP_ANYWAY:
+                return d
+            d.handle({Phase.STATE_BACK: "n", Phase.DEMONSTRATE: "none"}.get(d.phase) or truthful(d))
+        raise AssertionError(f"never reached {phase} (stuck in {d.phase})")
+    if phase is Phase.IMAGE_BACK:  # a "yes" to every symmetric image
+        d = dialogue_at(Phase.IMAGE, tmp_path)
+        while d.phase is Phase.IMAGE:
+            d.handle("y")
+        assert d.phase is phase
+        return d
     return dialogue_at(phase, tmp_path)
 
 
@@ -120,23 +141,29 @@ YES_NO = {
     Phase.TURNS: (Phase.DEMONSTRATE, Phase.OTHER_GAME),
     Phase.OTHER_GAME: (Phase.DEMONSTRATE, Phase.DONE),
     Phase.SEEN: (Phase.QUESTION, Phase.DEMONSTRATE),
+    Phase.WHOSE: (Phase.QUESTION, Phase.QUESTION),
     Phase.QUESTION: (Phase.QUESTION, Phase.QUESTION),  # the next question (or the rule stated back)
-    Phase.STATE_BACK: (Phase.ANOTHER, Phase.DEMONSTRATE),
-    Phase.ANOTHER: (Phase.DEMONSTRATE, Phase.PLAY_OFFER),
+    # a yes: the symmetric images; a no: a question about the part that may be wrong, or "show me elsewhere"
+    Phase.STATE_BACK: (Phase.IMAGE, (Phase.QUESTION, Phase.DEMONSTRATE)),
+    Phase.KEEP_ANYWAY: (Phase.IMAGE, Phase.DEMONSTRATE),
+    Phase.IMAGE: ((Phase.IMAGE, Phase.IMAGE_BACK, Phase.ANOTHER), (Phase.IMAGE, Phase.ANOTHER)),
+    Phase.IMAGE_BACK: ((Phase.IMAGE_BACK, Phase.ANOTHER), (Phase.IMAGE_BACK, Phase.ANOTHER)),
+    Phase.ANOTHER: (Phase.DEMONSTRATE, Phase.LOSE_OFFER),
+    Phase.LOSE_OFFER: (Phase.DEMONSTRATE, Phase.PLAY_OFFER),
     Phase.PLAY_OFFER: (Phase.LEVEL, Phase.DONE),
     Phase.AGAIN: (Phase.LEVEL, Phase.DONE),
     Phase.RESUME: (Phase.QUESTION, Phase.PLAYERS),
     Phase.QUIT_ASK: (Phase.DONE, Phase.ANOTHER),
 }
-TAUGHT = {Phase.ANOTHER, Phase.PLAY_OFFER, Phase.LEVEL, Phase.STARTER, Phase.MOVE, Phase.AGAIN, Phase.QUIT_ASK}
-MID_QUESTIONS = {Phase.QUESTION, Phase.STATE_BACK, Phase.RESUME}
+TAUGHT = {Phase.IMAGE, Phase.IMAGE_BACK, Phase.ANOTHER, Phase.LOSE_OFFER, Phase.PLAY_OFFER, Phase.LEVEL, Phase.STARTER, Phase.MOVE, Phase.AGAIN, Phase.QUIT_ASK}
+MID_QUESTIONS = {Phase.QUESTION, Phase.STATE_BACK, Phase.KEEP_ANYWAY, Phase.RESUME}
 KINDS = {"yes": ["y"], "no": ["n"], "junk": ["blah"], "empty": [""], "help": ["help"],
          "quit, stop": ["quit", "y"], "quit, go on": ["quit", "n"], "ctrl-c, go on": [CTRL_C, "n"],
          "ctrl-c twice": [CTRL_C, CTRL_C], "eof": [EOF], "why": ["why"]}
 ASKING = [p for p in Phase if p is not Phase.DONE]
 
 
-def expected_after(phase: Phase, kind: str) -> Phase:
+def expected_after(phase: Phase, kind: str) -> Phase | tuple[Phase, ...]:
     if phase is Phase.QUIT_ASK:  # only y or n is read here; a Ctrl-C or the end of input stops
         return {"yes": Phase.DONE, "no": Phase.ANOTHER, "quit, stop": Phase.DONE, "quit, go on": Phase.ANOTHER,
                 "ctrl-c, go on": Phase.DONE, "ctrl-c twice": Phase.DONE, "eof": Phase.DONE}.get(kind, phase)
@@ -169,7 +196,7 @@ def test_every_kind_of_answer_in_every_phase(phase: Phase, kind: str, tmp_path: 
     after = expected_after(phase, kind)
     if phase is Phase.QUESTION and d.phase is Phase.STATE_BACK:
         after = Phase.STATE_BACK  # that was the last question
-    assert d.phase is after
+    assert d.phase in after if isinstance(after, tuple) else d.phase is after
     text = "\n".join(d.transcript)
     if kind == "help":
         assert "'help' shows this, 'quit' stops" in text or phase is Phase.QUIT_ASK
@@ -207,9 +234,12 @@ def check_kept(d: Dialogue, phase: Phase) -> None:
 
 def test_teaching_pictures_and_what_is_saved(tmp_path: Path) -> None:
     d = dialogue_at(Phase.ANOTHER, tmp_path)
-    asked = d.asked
+    assert d.learner is not None
+    asked, shapes = len(d.learner.history), d.asked - len(d.learner.history)
+    assert shapes >= 1  # the column's images (a row, the diagonals) were proposed and refused
     pictures = sorted(p.name for p in (tmp_path / "pictures").glob("*.png"))
-    assert pictures == [f"{i:03d}-question-{i:02d}.png" for i in range(1, asked + 1)] + [f"{asked + 1:03d}-example.png"]
+    assert pictures == ([f"{i:03d}-question-{i:02d}.png" for i in range(1, asked + 1)] + [f"{asked + 1:03d}-example.png"]
+                        + [f"{i + 1:03d}-shape-{i:02d}.png" for i in range(asked + 1, asked + shapes + 1)])
     assert "▀" in "\n".join(d.transcript)  # each picture drawn as half-blocks
     assert d.seen == DEMO and d.example is not None and COLUMN_TRUTH.is_win(d.example, YELLOW)
     kept = RuleSet.load(tmp_path / "rules.json")
