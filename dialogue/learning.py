@@ -145,7 +145,12 @@ def answer_question(d: Conversation, yes: bool) -> None:
 
 # -- the same way somewhere else --------------------------------------------------------------
 def on_demonstrate(d: Conversation, text: str) -> None:
-    """A demonstration's line; asked for the same way somewhere else, 'none' says there is no other place."""
+    """A demonstration's line; 'none' says there is no such way (no other place, asked for the same way
+    somewhere else)."""
+    if not d.elsewhere and command(text) in NONE_WORDS:
+        d.robot(f"All right: there is no {'other ' if known_ways(d) else ''}way to {way(d)}.")
+        no_other_way(d)
+        return
     if d.elsewhere and command(text) in NONE_WORDS:
         assert d.learner is not None and d.lesson is not None
         d.learner.no_other_place()
@@ -220,6 +225,11 @@ def try_again(d: Conversation) -> None:
 
 
 # -- another way? -------------------------------------------------------------------------
+def known_ways(d: Conversation) -> int:
+    """How many of the rules taught so far are ways to win (or to lose, as is being taught now)."""
+    return sum(c.is_loss == (d.asks == "loss") for c in (d.rules.conditions if d.rules else []))
+
+
 def ask_another(d: Conversation) -> None:
     d.robot(f"Is there another way to {way(d)}?")
 

@@ -74,7 +74,7 @@ class SimulatedPerson:
                     self.demo = self._demonstrate(d)
                 board = self.elsewhere if d.elsewhere else self.demo
                 if board is None:
-                    return "quit"
+                    return "there is none"
                 self.queue = ([] if d.demo_board.is_empty() else ["clear"]) + drop_lines(board) + ["done"]
             return self.queue.pop(0)
         if p is Phase.SEEN:

@@ -28,7 +28,8 @@ NOWHERE_WORDS = {"none", "nowhere", "not on the board", "missed", "gone"}
 # -- level and who starts -----------------------------------------------------------
 def ask_level(d: Conversation) -> None:
     if d.rules is None or not d.rules.conditions:
-        d.robot("I don't know any way to win yet, so we can't play.")
+        d.robot("I don't know any way to win or to lose yet, so we can't play.")
+        d.asks = "win"
         start_demonstration(d)
         return
     d.phase = Phase.LEVEL
@@ -207,8 +208,13 @@ def after_move(d: Conversation, words: str, told: bool) -> None:
     if outcome == 0:
         d.robot("The board is full: it's a draw.")
     else:
-        cond = d.rules.winning_condition(g.board, outcome)
-        how = win_words(cond, outcome) if cond else "a way to win"
+        decided = d.rules.decided_by(g.board, outcome)
+        if decided is None:
+            how = "a way to win"
+        elif decided[1]:  # the loser made a way to lose
+            how = f"{win_words(decided[0], other(outcome))}, a way to lose"
+        else:
+            how = win_words(decided[0], outcome)
         who = "I win" if outcome == g.robot else "You win"
         d.robot(f"{who}: {how}.")
     game_over(d)

@@ -118,7 +118,7 @@ def start_demonstration(d: Conversation) -> None:
     d.robot(show_me(d))
     d.robot(f"Drop chips: '3' drops a yellow chip in column 3, 'r 3' a red one; "
             f"columns are 0 to {d.demo_board.columns - 1} from your left. 'undo', 'clear', 'show', 'help'; "
-            "say 'done' (or 'I am done') when you are done.")
+            "say 'done' (or 'I am done') when you are done, 'none' if there is no such way.")
 
 
 def ask_for_demonstration(d: Conversation) -> None:

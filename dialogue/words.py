@@ -22,7 +22,8 @@ HELP_WORDS = {"help", "?", "h"}
 I_START = {"me", "i", "i do", "i start", "person", "human", "i'll start", "me first"}
 YOU_START = {"you", "you do", "you start", "robot", "baxter", "you first"}
 WHY_WORDS = {"why", "why?", "explain"}
-NONE_WORDS = {"none", "no", "n", "nowhere", "there is none", "there is no other place", "no other place"}
+NONE_WORDS = {"none", "no", "n", "nowhere", "nothing", "there is none", "there is no way", "there is no other place",
+              "no other place"}
 RESIGN_WORDS = {"resign", "give up", "i give up"}
 
 

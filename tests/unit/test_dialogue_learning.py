@@ -113,3 +113,26 @@ def test_stopping_during_a_revision_loses_nothing(tmp_path: Path) -> None:
     while not again.finished:
         again.handle(later.reply(again))
     assert means_the_same(RuleSet.load(settings.rules_path), truth)
+
+
+def test_a_game_with_no_way_to_win_is_taught_by_its_ways_to_lose(tmp_path: Path) -> None:
+    misere = RuleSet([Condition.losing(c.name, c.cells, c.anchors, c.players) for c in standard().conditions])
+    d, learned = session(misere, tmp_path)
+    said = "\n".join(d.transcript)
+    assert "Baxter: All right: there is no way to win." in said
+    assert means_the_same(learned, misere) and all(c.is_loss for c in learned.conditions)
+    assert said.count("Can you please show me a way to lose?") == 1  # the other three lines by symmetry
+
+
+def test_a_game_lost_by_a_way_to_lose_is_announced_so(tmp_path: Path) -> None:
+    rules = RuleSet([ROW, Condition.losing("three up", THREE_UP, "any", (YELLOW, RED))])
+    settings = Settings(rules_path=tmp_path / "rules.json", pictures=False, time_limit=0.05, seed=0)
+    d = Dialogue(FakeBody(), settings, lambda _text: None, rules=rules)
+    d.start()
+    for line in ("1", "me"):
+        d.handle(line)
+    while d.phase is Phase.MOVE:  # the person stacks the leftmost open column, so makes three up soon
+        assert d.game is not None
+        d.handle(str(d.game.board.legal_moves()[0]))
+    assert d.phase is Phase.AGAIN
+    assert "Baxter: I win: three yellow chips in a column, a way to lose." in d.transcript
