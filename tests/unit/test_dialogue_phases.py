@@ -171,6 +171,8 @@ def expected_after(phase: Phase, kind: str) -> Phase | tuple[Phase, ...]:
         return Phase.DONE
     if kind in ("yes", "no") and phase in YES_NO:
         return YES_NO[phase][kind == "no"]
+    if kind == "no" and phase is Phase.DEMONSTRATE:  # "no" to "show me a way to win": there is none
+        return Phase.LOSE_OFFER
     if kind == "empty" and phase is Phase.LEVEL:  # Enter keeps the level shown
         return Phase.STARTER
     return phase
@@ -440,7 +442,7 @@ def test_playing_with_rules_learned_before(tmp_path: Path) -> None:
 def test_no_rules_no_game(tmp_path: Path) -> None:
     d = Dialogue(FakeBody(), settings_in(tmp_path), lambda _text: None, rules=RuleSet([]))
     d.start()
-    assert "Baxter: I don't know any way to win yet, so we can't play." in d.transcript
+    assert "Baxter: I don't know any way to win or to lose yet, so we can't play." in d.transcript
     assert d.phase is Phase.DEMONSTRATE
 
 
