@@ -1,7 +1,14 @@
-"""Boards as terminal text: coloured letters, and two blocks of text side by side."""
+"""Boards as terminal text: coloured letters, two blocks of text side by side, and text without colour.
+
+Everything the robot says may carry colour codes; where they go is decided
+once, where the text is written (`wants_colour`, `plain`), by the usual
+conventions: colour only on a terminal, never when NO_COLOR is set.
+"""
 from __future__ import annotations
 
-from typing import Iterable
+import os
+import re
+from typing import Iterable, TextIO
 
 from c4drake.game.board import Board
 
@@ -17,6 +24,24 @@ def board_text(board: Board, highlight: Iterable[tuple[int, int]] = ()) -> str:
     lines = board.pretty(colour=False, highlight=highlight).splitlines()
     body = ["".join(_LETTER.get(ch, ch) for ch in line) for line in lines[:-2]]
     return "\n".join(body + lines[-2:])
+
+
+_COLOUR_CODE = re.compile(r"\x1b\[[0-9;]*m")
+
+
+def plain(text: str) -> str:
+    """``text`` without its colour codes."""
+    return _COLOUR_CODE.sub("", text)
+
+
+def wants_colour(stream: TextIO) -> bool:
+    """Colour codes only for a terminal, and not when NO_COLOR is set (https://no-color.org)."""
+    if os.environ.get("NO_COLOR"):
+        return False
+    try:
+        return stream.isatty()
+    except (AttributeError, ValueError):  # a closed or unusual stream
+        return False
 
 
 def side_by_side(left: str, right: str, left_width: int, gap: int = 3) -> str:

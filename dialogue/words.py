@@ -22,6 +22,9 @@ HELP_WORDS = {"help", "?", "h"}
 I_START = {"me", "i", "i do", "i start", "person", "human", "i'll start", "me first"}
 YOU_START = {"you", "you do", "you start", "robot", "baxter", "you first"}
 RESIGN_WORDS = {"resign", "give up", "i give up"}
+NEW_WORDS = {"new", "new game", "a new game", "a new one", "teach", "teach you"}
+MAX_DIGITS = 6  # longer numbers are no column, count or choice, and are never converted
+_COLOUR_WORDS = {"y": YELLOW, "yellow": YELLOW, "r": RED, "red": RED}
 
 
 class Drop(NamedTuple):
@@ -46,13 +49,33 @@ def yes_no(text: str) -> bool | None:
     return None
 
 
+_DROP = re.compile(rf"\s*(?:(y|yellow|r|red)\s*)?(-?[0-9]{{1,{MAX_DIGITS}}})\s*")
+
+
 def parse_drop(text: str) -> Drop | None:
-    """'3' -> (yellow, 3); 'r 3' / 'red 3' / 'y 3' -> (colour, 3); else None."""
-    m = re.fullmatch(r"\s*(?:(y|yellow|r|red)\s*)?(-?\d+)\s*", text.lower())
+    """'3' -> (yellow, 3); 'r 3' / 'red 3' / 'y 3' -> (colour, 3); else None (also for numbers too long to be a column)."""
+    m = _DROP.fullmatch(text.lower())
     if not m:
         return None
-    colour = RED if m.group(1) in ("r", "red") else YELLOW
-    return Drop(colour, int(m.group(2)))
+    return Drop(_COLOUR_WORDS.get(m.group(1) or "y", YELLOW), int(m.group(2)))
+
+
+def colour_named(text: str) -> int | None:
+    """The colour a drop names ('r 3' -> red, 'yellow 2' -> yellow); None when it names none ('3')."""
+    m = _DROP.fullmatch(text.lower())
+    return _COLOUR_WORDS[m.group(1)] if m and m.group(1) else None
+
+
+def save_to(text: str) -> str | None:
+    """The place in 'save to FILE' (or 'save in FOLDER'); None when the line is no such request."""
+    m = re.fullmatch(r"save\s+(?:it\s+)?(?:to|in|into|as)\s+(.+)", text.strip(), re.IGNORECASE)
+    return m.group(1).strip() if m else None
+
+
+def call_it(text: str) -> str | None:
+    """The name in 'call it NAME' (or 'name it NAME'), quotes taken off; None when the line is no such request."""
+    m = re.fullmatch(r"(?:call|name)\s+(?:it|this game|the game)\s+(.+)", text.strip(), re.IGNORECASE)
+    return m.group(1).strip().strip("'\"").strip() if m else None
 
 
 def condition_words(cond: Condition) -> str:
