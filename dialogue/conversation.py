@@ -13,22 +13,26 @@ from __future__ import annotations
 
 import abc
 import enum
+import os
 import random
+import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
 from c4drake.game.board import Board
 from c4drake.game.rules import Condition, RuleSet
+from c4drake.game.storage import write_text
 from c4drake.learn.learner import ConditionLearner, Question
 from c4drake.search.engine import Engine
 from c4drake.search.levels import Level, parse_level
 
 from .body import Body
+from .library import Library, SavedGame, Unfinished, free_file, is_folder, occupied, short_name, slug, tidy_name
 from .pictures import Pictures
-from .progress import Progress, progress_path
+from .progress import Progress, forget, progress_path
 from .text import board_text
-from .words import Drop, ways_to_win
+from .words import Drop, condition_words, ways_to_win
 
 Say = Callable[[str], None]
 
@@ -49,22 +53,36 @@ class Phase(enum.Enum):
     MOVE = "playing"
     AGAIN = "again?"
     RESUME = "go on from last time?"
+    GAMES = "which game?"
     QUIT_ASK = "quit?"
     DONE = "goodbye"
 
 
 @dataclass
 class Settings:
-    """Choices made at start-up (command-line flags)."""
+    """Choices made at start-up (command-line flags).
 
-    rules_path: Path
+    Where what is taught goes: ``library``, the folder of saved games (a new
+    game gets a file of its own there; ``rules_path`` then names the game to
+    play at once, if any), or, without a library, the one rules file
+    ``rules_path`` to play or extend."""
+
+    rules_path: Path | None = None
+    library: Path | None = None
+    game_name: str | None = None  # what a new game is called (default: its rules in short)
+    offer_games: bool = True  # False: teach a new game at once, without the list of saved games (the demo)
     budget: int = 15
     pictures: bool = True
+    terminal_pictures: bool = True  # pictures drawn in the terminal; False: the board in letters beside the PNG
     picture_width: int = 56
     pictures_dir: Path | None = None
     time_limit: float = 2.0
     default_level: str = "3"
     seed: int | None = None  # the robot's playing randomness (low levels), for replayable games
+
+    def __post_init__(self) -> None:
+        if self.rules_path is None and self.library is None:
+            raise ValueError("the dialogue needs a rules file or a library of saved games")
 
 
 @dataclass
@@ -92,7 +110,14 @@ class Conversation(abc.ABC):
         self.phase = Phase.PLAYERS
         self.paused: Phase | None = None  # the phase the quit question interrupted
         self.exit_code = 0
-        self.saved_to: Path | None = None
+        # saving: where the rules go, which file is this session's own (loaded or written), what it holds
+        self.library = Library(settings.library) if settings.library is not None else None
+        self.rules_path: Path | None = settings.rules_path
+        self.saved_to: Path | None = settings.rules_path if rules is not None else None
+        self.saved_text: str | None = rules.dumps() + "\n" if rules is not None else None
+        self.game_name = settings.game_name
+        self.new_notes = self.library.new_notes() if self.library is not None else None
+        self.choices: list[SavedGame | Unfinished] = []  # the saved games as last listed, by number
         # teaching
         self.drops: list[Drop] = []
         self.demo_board = Board()
@@ -102,19 +127,27 @@ class Conversation(abc.ABC):
         self.asked = 0
         self.condition: Condition | None = None
         self.example: Board | None = None
-        self.progress_file = progress_path(settings.rules_path)
         self.progress: Progress | None = None
         # playing
         self.level: Level = parse_level(settings.default_level)
         self.game: Game | None = None
         self.games_played = 0
         self.rng = random.Random(settings.seed)
-        self.pictures = Pictures(body, settings.pictures_dir or settings.rules_path.parent / "pictures",
-                                 settings.picture_width)
+        home = settings.rules_path.parent if settings.rules_path is not None else settings.library.parent
+        self.pictures = Pictures(body, settings.pictures_dir or home / "pictures", settings.picture_width)
+        self.pictures_failed = False
 
     @abc.abstractmethod
     def begin(self, phase: Phase) -> None:
         """Go to ``phase`` and ask what it waits for (as the phase table says)."""
+
+    @property
+    def progress_file(self) -> Path:
+        """Where the notes of the way to win under way are kept: beside the game's file, or this session's own."""
+        if self.rules_path is not None:
+            return progress_path(self.rules_path)
+        assert self.new_notes is not None  # no rules file: a library session, which has its own notes file
+        return self.new_notes
 
     # -- speaking ------------------------------------------------------------
     def say(self, text: str) -> None:
@@ -128,10 +161,25 @@ class Conversation(abc.ABC):
         self.say(board_text(board))
 
     def show_picture(self, board: Board | None, stem: str, beside_it: Board, reuse: bool = False) -> None:
-        """The person's view (rendered by the body) as half-blocks, the board in letters beside it, the PNG path."""
+        """The person's view (rendered by the body) as half-blocks, the board in letters beside it, the PNG path.
+
+        Without pictures in the terminal (output to a file or pipe), the board in letters only."""
         picture = self.pictures.take(board, stem, reuse)
-        self.say(self.pictures.beside(picture, beside_it))
-        self.robot(f"(picture saved to {picture.path})")
+        if self.settings.terminal_pictures:
+            self.say(self.pictures.beside(picture, beside_it))
+        else:
+            self.show_board(beside_it)
+        if picture.path is not None:
+            self.robot(f"(picture saved to {picture.path})")
+        elif not self.pictures_failed:
+            self.pictures_failed = True
+            self.robot(f"(I could not save the picture: {picture.error}; I will only show pictures here.)")
+
+    def recite(self, rules: RuleSet, source: object) -> None:
+        """Say the ways to win of ``rules`` and where they come from."""
+        self.robot(f"I know {ways_to_win(len(rules.conditions))} from {source}:")
+        for c in rules.conditions:
+            self.say(f"  - {condition_words(c)}")
 
     def finish(self, words: str) -> None:
         self.robot(words)
@@ -165,25 +213,158 @@ class Conversation(abc.ABC):
             self.robot(f"The chip bounced into column {cell[1]} instead of {column}.")
         return int(cell[1])
 
+    def replay(self, drops: list[Drop]) -> None:
+        """An empty board, and ``drops`` dropped again in the simulation: board, camera and undo agree again.
+
+        (The simulation has no "lift a chip out", so taking a chip back or going on
+        from last time's notes both start from an empty board.)"""
+        self.body.clear_board()
+        self.demo_board = Board(self.demo_board.rows, self.demo_board.columns)
+        self.drops = []
+        for drop in drops:
+            if not (0 <= drop.column < self.demo_board.columns and self.demo_board.can_drop(drop.column)):
+                continue
+            cell = self.body.person_drop(drop.column, drop.colour)
+            if cell is None:
+                continue
+            self.demo_board.drop(int(cell[1]), drop.colour)
+            self.drops.append(Drop(drop.colour, int(cell[1])))
+
     # -- saving ---------------------------------------------------------------
-    def save(self) -> Path | None:
-        """Write every confirmed condition (atomically); say where. Nothing to save: say so."""
-        if self.progress is not None and self.progress_file.exists():
-            self.robot(f"My notes on the way to win we are working on are in {self.progress_file}; "
-                       "next time I will offer to go on from there.")
-        if self.rules is None or not self.rules.conditions:
+    def save(self, offer: bool = True) -> Path | None:
+        """Keep the notes of the way to win under way and every confirmed condition, atomically and checked.
+
+        What was kept where is said, and only that; a failure is said with another
+        place to save to (``offer``: the person can still answer)."""
+        self._keep_notes()
+        rules = self.rules
+        if rules is None or not rules.conditions:
             if self.progress is None:
                 self.robot("I haven't learned a way to win yet, so there is nothing to save.")
             return None
-        path = self.settings.rules_path
-        try:
-            if self.saved_to is None and self.loaded is None and path.exists():
-                backup = path.with_name(path.name + ".bak")
-                backup.write_bytes(path.read_bytes())
-            self.rules.save(path)
-        except OSError as e:
-            self.robot(f"I could not save to {path} ({e.strerror or e}); what I learned is still in my memory.")
+        path = self.rules_path
+        if path is not None and path == self.saved_to and self.saved_text == rules.dumps() + "\n" and occupied(path):
+            n = len(rules.conditions)
+            self.robot(f"Nothing new to save: {ways_to_win(n)} {'is' if n == 1 else 'are'} in {path}.")
+            return path
+        return self._write(self._target(), offer)
+
+    def save_elsewhere(self, place: str) -> Path | None:
+        """'save to FILE' (or a folder): save there from now on, never over another file."""
+        if self.rules is None or not self.rules.conditions:
+            self.robot("I haven't learned a way to win yet, so there is nothing to save.")
             return None
-        self.saved_to = path
-        self.robot(f"I saved {ways_to_win(len(self.rules.conditions))} in {path}")
+        try:
+            path = Path(place).expanduser()
+        except RuntimeError as e:  # an unknown ~user
+            self.robot(f"I cannot save to {place}: {e}.")
+            return None
+        if is_folder(path):
+            path = path / f"{slug(self._name())}.json"
+        if path != self.saved_to and occupied(path):
+            self.robot(f"({path} exists already, so I will not write over it.)")
+            path = free_file(path)
+        return self._write(path, offer=True)
+
+    def rename(self, text: str) -> None:
+        """'call it NAME': the game's name from now on (in the file too, once it is saved)."""
+        name = tidy_name(text)
+        if name is None:
+            self.robot("Please say the name after 'call it', e.g. 'call it my game'.")
+            return
+        if self.library is not None:
+            name = self.library.free_name(name, own=self.saved_to)
+        self.game_name = name
+        if self.rules is None or not self.rules.conditions:
+            self.robot(f"I will call this game '{name}' when I save it.")
+            return
+        self.rules.extra["name"] = name
+        self.robot(f"I call this game '{name}' from now on.")
+        if self.saved_to is not None:
+            self._write(self.saved_to, offer=True)
+
+    def unsaved(self) -> bool:
+        """Whether something taught is only in memory (its last save failed, or was never made)."""
+        return bool(self.rules and self.rules.conditions) and self.saved_text != self.rules.dumps() + "\n"
+
+    def _name(self) -> str:
+        """The game's name: the one given, else its rules in short."""
+        if self.game_name:
+            return self.game_name
+        return short_name(self.rules) if self.rules is not None else "game"
+
+    def _target(self) -> Path:
+        """The file to write: the session's own, a new one in the library, never someone else's."""
+        path = self.rules_path
+        if path is None:
+            assert self.library is not None and self.rules is not None
+            name = self.library.free_name(self._name())
+            self.game_name = self.rules.extra["name"] = name
+            return self.library.new_path(name)
+        if path != self.saved_to and occupied(path):
+            self.robot(f"({path} holds rules from before, so I will not write over it.)")
+            return free_file(path)
         return path
+
+    def _write(self, path: Path, offer: bool) -> Path | None:
+        assert self.rules is not None
+        first = self.saved_to is None
+        notes = self.progress_file
+        text = self.rules.dumps() + "\n"
+        try:
+            write_text(path, text)
+        except OSError as e:
+            self.robot(f"I could not save what you taught me ({e.strerror or e}).")
+            if offer:
+                self.robot(f"It is only in my memory for now: type 'save to FILE' to keep it somewhere else, "
+                           f"for example 'save to {self._elsewhere(path)}'.")
+            return None
+        self.rules_path = self.saved_to = path
+        self.saved_text = text
+        self.robot(f"I saved {ways_to_win(len(self.rules.conditions))} in {path}")
+        if self.progress_file != notes:  # the game's file moved (first save, 'save to'): its notes go with it
+            if self._notes_current():
+                self._move_notes(notes)
+            else:
+                forget(notes)  # notes of the way to win just saved
+        if first and self.library is not None and path.parent == self.library.folder:
+            self.robot(f"I keep it among my games as '{self.game_name}'; "
+                       "to call it something else, type 'call it' and the name.")
+        return path
+
+    def _elsewhere(self, failed: Path) -> Path:
+        """A file in the first folder that looks writable (home, here, the temporary folder), for the offer."""
+        name = f"c4drake-{slug(self._name())}.json"
+        for folder in (Path.home(), Path.cwd(), Path(tempfile.gettempdir())):
+            if folder != failed.parent and os.access(folder, os.W_OK):
+                return free_file(folder / name)
+        return Path.home() / name
+
+    def _notes_current(self) -> bool:
+        """Notes are kept only for a way to win still being taught (not for one already among the rules)."""
+        if self.progress is None:
+            return False
+        return not (self.rules and any(c is self.condition for c in self.rules.conditions))
+
+    def _keep_notes(self) -> None:
+        if not self._notes_current():
+            return
+        assert self.progress is not None
+        try:
+            self.progress.save(self.progress_file)
+        except OSError as e:
+            self.robot(f"I could not keep my notes on the way to win we are working on ({e.strerror or e}), "
+                       "so next time we would start that one again.")
+            return
+        self.robot(f"My notes on the way to win we are working on are in {self.progress_file}; "
+                   "next time I will offer to go on from there.")
+
+    def _move_notes(self, old: Path) -> None:
+        assert self.progress is not None
+        try:
+            self.progress.save(self.progress_file)
+        except OSError as e:
+            self.robot(f"(I could not keep my notes in {self.progress_file}: {e.strerror or e}; "
+                       f"they stay in {old}.)")
+            return
+        forget(old)

@@ -8,19 +8,23 @@ same class, so what the tests check is what a person gets.
 
 What each phase asks and what each answer does is the phase table
 (`dialogue.phases`); teaching and playing are `dialogue.teaching` and
-`dialogue.playing`. Here: the start, the line dispatch, 'quit', 'help',
-Ctrl-C, end of input and faults.
+`dialogue.playing`, choosing a saved game `dialogue.choice`. Here: the
+start, the line dispatch (every line cleaned first, `dialogue.lines`),
+'quit', 'help', 'save to', 'call it', Ctrl-C, end of input and faults.
 """
 from __future__ import annotations
 
 from c4drake.game.board import NAME, BoardError
 
 from .conversation import Conversation, Phase
+from .library import is_folder, occupied, writable
+from .lines import MAX_LINE, clean, too_long
 from .phases import PHASES, Step, ask_again, words_for
 from .progress import Progress
-from .words import HELP_WORDS, QUIT_WORDS, command, condition_words, ways_to_win
+from .words import HELP_WORDS, QUIT_WORDS, call_it, command, save_to, ways_to_win
 
-COMMON_HELP = "'help' shows this, 'quit' stops (I save first), Ctrl-C asks to stop, Ctrl-D saves and ends."
+COMMON_HELP = ("'help' shows this, 'quit' stops (I save first), 'save to FILE' saves somewhere else, "
+               "'call it NAME' names the game, Ctrl-C asks to stop, Ctrl-D saves and ends.")
 
 
 class Dialogue(Conversation):
@@ -48,7 +52,7 @@ class Dialogue(Conversation):
         parts.append(f"{ways_to_win(len(self.rules.conditions) if self.rules else 0)} known")
         if self.game and self.phase is Phase.MOVE:
             parts.append(f"you: {NAME[self.game.person]}, level {self.game.level}")
-        parts.append(f"rules: {self.settings.rules_path}")
+        parts.append(f"rules: {self.rules_path or 'not saved yet'}")
         return " | ".join(parts)
 
     def begin(self, phase: Phase) -> None:
@@ -65,16 +69,17 @@ class Dialogue(Conversation):
         if url:
             self.robot(f"You can watch me in your browser: {url}")
         if self.loaded is not None:
-            self.robot(f"I know {ways_to_win(len(self.loaded.conditions))} from {self.settings.rules_path}:")
-            for c in self.loaded.conditions:
-                self.say(f"  - {condition_words(c)}")
+            self.recite(self.loaded, self.rules_path)
             self.begin(Phase.LEVEL)
             return
-        self.robot(f"I will save what you teach me in {self.settings.rules_path}")
-        if self.settings.rules_path.exists():
-            self.robot(f"(That file exists already; I will keep the old one as "
-                       f"{self.settings.rules_path.name}.bak when I first save.)")
+        self._where_it_goes()
         self.robot("You can type 'help' at any time.")
+        if self.library is not None:
+            if self.settings.offer_games and self.library.has_any():
+                self.begin(Phase.GAMES)
+            else:
+                self.begin(Phase.PLAYERS)
+            return
         last = Progress.load(self.progress_file)
         if last is not None:
             self.progress = last
@@ -82,12 +87,36 @@ class Dialogue(Conversation):
             return
         self.begin(Phase.PLAYERS)
 
+    def _where_it_goes(self) -> None:
+        """Where what is taught will be saved, and, when nothing can be saved there, that and where else."""
+        if self.library is not None:
+            folder = self.library.folder
+            self.robot(f"I keep every game you teach me in {folder}")
+        else:
+            assert self.rules_path is not None
+            folder = self.rules_path.parent
+            self.robot(f"I will save what you teach me in {self.rules_path}")
+            if is_folder(self.rules_path):
+                self.robot(f"(But {self.rules_path} is a folder, so I cannot save there: "
+                           "type 'save to FILE' at any time to choose another place.)")
+                return
+            if occupied(self.rules_path):
+                self.robot("(That file exists already; I will not write over it: a new game goes in a new file "
+                           "beside it, unless we go on with the one in it.)")
+        why = writable(folder)
+        if why is not None:
+            self.robot(f"(But I cannot save in {folder}: {why}. Type 'save to FILE' at any time "
+                       f"to choose another place, for example 'save to {self._elsewhere(folder / 'x')}'.)")
+
     # -- the input loop's entry points ---------------------------------------
     def handle(self, line: str) -> None:
-        """One line (or one y/n key) from the person."""
+        """One line (or one y/n key) from the person: any text, of any length, gets an answer."""
         if self.finished:
             return
-        text = line.strip()
+        if too_long(line):
+            self.robot(f"That is too long for me (more than {MAX_LINE} characters): please answer in a few words.")
+            return
+        text = clean(line)
         step = PHASES[self.phase]
         if not step.commands:
             step.take(self, text)
@@ -97,6 +126,13 @@ class Dialogue(Conversation):
             return
         if command(text) in HELP_WORDS:
             self._help(step)
+            return
+        place, name = save_to(text), call_it(text)
+        if place is not None:
+            self.save_elsewhere(place)
+            return
+        if name is not None:
+            self.rename(name)
             return
         try:
             step.take(self, text)
@@ -116,7 +152,9 @@ class Dialogue(Conversation):
         """End of input (Ctrl-D or a closed pipe): save and say goodbye."""
         if self.finished:
             return
-        self.save()
+        self.save(offer=False)
+        if self.unsaved():
+            self.robot("Since I could not save it, what you taught me this time is lost when I stop.")
         self.finish("Goodbye.")
 
     def failure(self, error: Exception) -> None:
@@ -132,7 +170,10 @@ class Dialogue(Conversation):
             self.phase = Phase.DONE
 
     def _ask_quit(self) -> None:
-        self.save()
+        self.save(offer=False)
+        if self.unsaved():
+            self.robot("If we stop now, what you taught me is lost: answer n, then type 'save to FILE' "
+                       f"to keep it, for example 'save to {self._elsewhere(self.rules_path or self.progress_file)}'.")
         self.paused = self.phase
         self.begin(Phase.QUIT_ASK)
 

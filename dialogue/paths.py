@@ -11,8 +11,9 @@ def data_dir() -> Path:
     return Path(base) / "c4drake"
 
 
-def default_rules_path() -> Path:
-    return data_dir() / "rules.json"
+def games_dir() -> Path:
+    """The library of saved games (`dialogue.library`): one rules file per game taught."""
+    return data_dir() / "games"
 
 
 def pictures_dir() -> Path:

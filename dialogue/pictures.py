@@ -3,7 +3,8 @@
 The robot asks about hypothetical boards; a picture from the person's side of
 the table reads more like the real thing than letters do, so each one is
 shown as half-block characters (with the board in letters beside it) and
-saved, numbered, for a closer look.
+saved, numbered, for a closer look. A picture that cannot be saved (a full
+or read-only disk) is only shown; the conversation never stops for it.
 """
 from __future__ import annotations
 
@@ -41,10 +42,24 @@ def to_halfblocks(image_rgb: np.ndarray, width: int = 64) -> str:
 
 @dataclass
 class Picture:
-    """One saved picture: where its PNG is, and the image itself (RGB)."""
+    """One picture: the image itself (RGB), and where its PNG is (None, and why, when it could not be saved)."""
 
-    path: Path
+    stem: str
     image: np.ndarray
+    path: Path | None
+    error: str = ""
+
+
+def write_png(path: Path, image_rgb: np.ndarray) -> None:
+    """Save an RGB image as PNG; OSError, naming the file, when it cannot be written."""
+    ok, data = cv2.imencode(".png", cv2.cvtColor(np.ascontiguousarray(image_rgb), cv2.COLOR_RGB2BGR))
+    if not ok:
+        raise OSError(f"cannot write {path}: the image could not be encoded as PNG")
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_bytes(data.tobytes())
+    except OSError as e:
+        raise OSError(e.errno, f"cannot write {path}: {e.strerror or e}") from None
 
 
 class Pictures:
@@ -61,14 +76,16 @@ class Pictures:
         """Render ``board`` (None: the live scene) and save it; ``reuse`` keeps the last one of ``stem``.
 
         Asking a question again shows the same picture rather than a new file."""
-        if reuse and self.last is not None and self.last.path.name.endswith(f"{stem}.png"):
+        if reuse and self.last is not None and self.last.stem == stem:
             return self.last
         image = self.body.person_picture(board)
-        self.folder.mkdir(parents=True, exist_ok=True)
         self.count += 1
         path = self.folder / f"{self.count:03d}-{stem}.png"
-        cv2.imwrite(str(path), cv2.cvtColor(np.ascontiguousarray(image), cv2.COLOR_RGB2BGR))
-        self.last = Picture(path, image)
+        try:
+            write_png(path, image)
+            self.last = Picture(stem, image, path)
+        except OSError as e:
+            self.last = Picture(stem, image, None, e.strerror or str(e))
         return self.last
 
     def beside(self, picture: Picture, board: Board) -> str:

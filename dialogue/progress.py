@@ -1,9 +1,11 @@
 """A half-learned way to win, kept on disk so that stopping mid-questions loses nothing.
 
 The rules file holds only confirmed conditions (the spec's format). While the
-robot is still asking about a demonstration, the demonstration and every
-answer so far live in a small side file next to it; the learner is
-deterministic, so replaying the answers brings it back to the same question.
+robot is still asking about a demonstration, the demonstration (the board it
+read and the chips as they were dropped) and every answer so far live in a
+small side file next to it; the learner is deterministic, so replaying the
+answers brings it back to the same question, and replaying the drops brings
+the board in the simulation back as it was.
 """
 from __future__ import annotations
 
@@ -11,13 +13,18 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from c4drake.game.board import Board, BoardError
+from c4drake.game.board import RED, YELLOW, Board, BoardError
+from c4drake.game.storage import write_json
+
+from .words import Drop
 
 FORMAT = "c4drake.progress/1"
+SUFFIX = ".progress.json"
+MAX_BYTES = 1 << 20
 
 
 def progress_path(rules_path: Path) -> Path:
-    return rules_path.with_name(rules_path.stem + ".progress.json")
+    return rules_path.with_name(rules_path.stem + SUFFIX)
 
 
 @dataclass
@@ -31,28 +38,49 @@ class Answer:
 class Progress:
     demo: Board
     answers: list[Answer] = field(default_factory=list)
+    drops: list[Drop] = field(default_factory=list)  # the demonstration's chips, in the order dropped
 
     def save(self, path: Path) -> None:
-        """Atomic, like `RuleSet.save`: a crash mid-write keeps the previous file."""
-        data = {"format": FORMAT, "demo": self.demo.to_text(),
-                "answers": [{"board": a.board, "player": a.player, "yes": a.yes} for a in self.answers]}
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(json.dumps(data, indent=1) + "\n")
-        tmp.replace(path)
+        """Atomic and checked (`c4drake.game.storage`): a failure keeps the previous file and names this one."""
+        write_json(path, {"format": FORMAT, "demo": self.demo.to_text(),
+                          "drops": [[drop.colour, drop.column] for drop in self.drops],
+                          "answers": [{"board": a.board, "player": a.player, "yes": a.yes} for a in self.answers]})
+
+    @classmethod
+    def read(cls, path: Path) -> "Progress":
+        """The notes in ``path``; ValueError saying why they cannot be read (OSError when the file cannot)."""
+        if path.stat().st_size > MAX_BYTES:
+            raise ValueError(f"more than {MAX_BYTES} bytes")
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+            if not isinstance(data, dict) or data.get("format") != FORMAT:
+                raise ValueError(f"not a {FORMAT} file")
+            answers = [Answer([str(row) for row in a["board"]], int(a["player"]), bool(a["yes"]))
+                       for a in data["answers"]]
+            drops = [Drop(int(colour), int(column)) for colour, column in data.get("drops", [])]
+            if any(drop.colour not in (YELLOW, RED) for drop in drops):
+                raise ValueError("a drop of no colour")
+            return cls(Board.from_text(data["demo"]), answers, drops)
+        except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
+            raise ValueError(f"not JSON ({type(e).__name__})") from None
+        except (KeyError, TypeError, AttributeError) as e:
+            raise ValueError(f"a part is missing or of the wrong kind ({type(e).__name__}: {e})") from None
+        except BoardError as e:
+            raise ValueError(f"the board: {e}") from None
 
     @classmethod
     def load(cls, path: Path) -> "Progress | None":
         """The saved progress, or None when there is none or it cannot be read."""
         try:
-            data = json.loads(path.read_text())
-            if data.get("format") != FORMAT:
-                return None
-            answers = [Answer(list(a["board"]), int(a["player"]), bool(a["yes"])) for a in data["answers"]]
-            return cls(Board.from_text(data["demo"]), answers)
-        except (OSError, ValueError, KeyError, TypeError, AttributeError, BoardError):
+            return cls.read(path)
+        except (OSError, ValueError):
             return None
 
 
-def forget(path: Path) -> None:
-    path.unlink(missing_ok=True)
+def forget(path: Path) -> bool:
+    """Remove the notes; False when they could not be removed (a read-only folder): they stay, to be offered again."""
+    try:
+        path.unlink(missing_ok=True)
+    except OSError:
+        return False
+    return True
