@@ -6,10 +6,25 @@ so adding a command never means editing another module's code.
 """
 from __future__ import annotations
 
+import os
+import signal
+import sys
+
+
+def _interrupted(signum: int, frame: object) -> None:
+    """A Ctrl-C while this module itself loads: one line, no traceback (`main` then takes over)."""
+    sys.stderr.write("interrupted\n")
+    os._exit(130)
+
+
+_default = signal.signal(signal.SIGINT, _interrupted)
+
+# after the handler, so that a Ctrl-C while these load is quiet too
 import argparse
 import importlib
-import sys
 from typing import Sequence
+
+signal.signal(signal.SIGINT, _default)
 
 # (module, attribute) pairs; each provides add_parser(subparsers) that sets `func`.
 COMMANDS: list[tuple[str, str]] = [
@@ -17,6 +32,7 @@ COMMANDS: list[tuple[str, str]] = [
     ("c4drake.cli.learn", "add_parser"),
     ("c4drake.cli.analyze", "add_parser"),
     ("c4drake.cli.dialogue", "add_parser"),
+    ("c4drake.cli.games", "add_parser"),
     ("c4drake.cli.scene", "add_parser"),
     ("c4drake.cli.check", "add_parser"),
     ("c4drake.cli.tree", "add_parser"),
@@ -35,13 +51,14 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    from c4drake.cli.dialogue import dialogue_argv  # no sub-command (or only dialogue options) = the dialogue
-    args = parser.parse_args(dialogue_argv(sys.argv[1:] if argv is None else argv))
-    if not getattr(args, "func", None):
-        parser.print_help()
-        return 0
+    """Run one command; a Ctrl-C at any moment (start-up included) ends it with one line, not a traceback."""
     try:
+        parser = build_parser()
+        from c4drake.cli.dialogue import dialogue_argv  # no sub-command (or only dialogue options) = the dialogue
+        args = parser.parse_args(dialogue_argv(sys.argv[1:] if argv is None else argv))
+        if not getattr(args, "func", None):
+            parser.print_help()
+            return 0
         return int(args.func(args) or 0)
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)

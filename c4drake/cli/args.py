@@ -88,6 +88,16 @@ def image_path(text: str) -> Path:
     return path
 
 
+def game_name(text: str) -> str:
+    """A saved game's name: one printable line of at most 60 characters."""
+    from dialogue.library import MAX_NAME, tidy_name
+
+    name = tidy_name(text)
+    if name is None or len(text) > 4 * MAX_NAME:
+        raise argparse.ArgumentTypeError(f"a game's name is a few words (at most {MAX_NAME} characters)")
+    return name
+
+
 def picture_width(text: str) -> int:
     """A terminal picture's width in characters: 8 to 400."""
     value = count(text)
