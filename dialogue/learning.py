@@ -23,6 +23,7 @@ from .conversation import Conversation, Phase
 from .images import add_rule, propose_images
 from .progress import ANSWER, ELSEWHERE, NOWHERE, REJECTED, Answer, Progress
 from .teaching import empty_board, game_tree, show_me, start_demonstration
+from .usable import check_demonstration
 from .words import NONE_WORDS, command
 
 
@@ -64,6 +65,7 @@ def make_learner(d: Conversation, demo: Board, lesson: Lesson) -> bool:
     """A learner for ``demo`` (knowing the rules taught so far); False, and why, when it cannot learn from it."""
     known = d.rules if d.rules and d.rules.conditions else None
     try:
+        check_demonstration(demo, known, lesson)
         d.learner = ConditionLearner(demo, known=known, budget=d.settings.budget, tree=game_tree(d), lesson=lesson)
     except ValueError as e:
         d.phase = Phase.DEMONSTRATE
@@ -78,7 +80,7 @@ def make_learner(d: Conversation, demo: Board, lesson: Lesson) -> bool:
 def start_learning(d: Conversation, demo: Board, lesson: Lesson) -> None:
     if not make_learner(d, demo, lesson):
         return
-    d.progress = Progress(demo.copy(), player=lesson.player, asks=lesson.asks)
+    d.progress = Progress(demo.copy(), drops=list(d.drops), player=lesson.player, asks=lesson.asks)
     keep_progress(d)
     d.robot("Thank you. Now I will ask you some questions about other boards.")
     next_question(d)
@@ -271,4 +273,4 @@ def keep_progress(d: Conversation) -> None:
     try:
         d.progress.save(d.progress_file)
     except OSError as e:
-        d.robot(f"(I could not keep my notes in {d.progress_file}: {e.strerror or e})")
+        d.robot(f"(I could not keep my notes: {e.strerror or e})")

@@ -119,6 +119,8 @@ class SimulatedPerson:
             return "y"
         if p is Phase.RESUME:
             return "n"  # a demo starts afresh
+        if p is Phase.GAMES:
+            return "new"  # a demo teaches a game of its own
         return "quit"
 
     def _move(self, d: Dialogue) -> int:

@@ -18,7 +18,7 @@ from functools import partial
 
 from c4drake.game.board import RED, YELLOW
 
-from . import images, learning, playing, resume, teaching
+from . import choice, images, learning, playing, resume, teaching
 from .conversation import Conversation, Phase
 from .words import WHY_WORDS, command, yes_no
 
@@ -176,6 +176,10 @@ PHASES: dict[Phase, Step] = {
         ask=resume.ask_resume,
         answer=YesNo(yes=resume.go_on_from_last_time, no=resume.start_afresh,
                      junk=please("shall we go on from where we stopped?"))),
+    # choosing a saved game (when the robot knows games already)
+    Phase.GAMES: Step(
+        ask=choice.ask_game, answer=choice.on_game, prompt=choice.game_prompt,
+        help="Say the number of a game to play it (or to go on teaching it), or 'new' to teach me a new game."),
     # playing
     Phase.PLAY_OFFER: Step(
         ask="Shall we play?",

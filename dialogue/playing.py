@@ -18,7 +18,7 @@ from c4drake.search.levels import read_level
 from .conversation import Conversation, Game, Pending, Phase
 from .teaching import demo_chip, start_demonstration
 from .text import board_text
-from .words import I_START, RESIGN_WORDS, YOU_START, command, parse_drop, win_words
+from .words import I_START, RESIGN_WORDS, YOU_START, colour_named, command, parse_drop, win_words
 
 YOUR_MOVE = "Your move: which column?"
 LOOK_AGAIN_WORDS = {"again", "look", "look again", "try again"}
@@ -108,6 +108,11 @@ def on_move(d: Conversation, text: str) -> None:
     drop = parse_drop(low)
     if drop is None:
         d.robot(f"I don't understand '{text}'. Type a column number, 0 to {g.board.columns - 1}.")
+        return
+    named = colour_named(low)
+    if named is not None and named != g.person:
+        d.robot(f"You play {NAME[g.person]}; the {NAME[named]} chips are mine. "
+                f"Type just the column for your chip, e.g. '{drop.column}'.")
         return
     if not d.column_ok(g.board, drop.column):
         return

@@ -14,7 +14,7 @@ from c4drake.learn.questions import Lesson
 from .conversation import Conversation, Phase
 from .learning import keep_progress, make_learner, next_question, replay
 from .progress import Progress, forget
-from .teaching import start_demonstration
+from .teaching import drop_again, start_demonstration
 
 
 def ask_resume(d: Conversation) -> None:
@@ -63,11 +63,14 @@ def start_afresh(d: Conversation) -> None:
 def resume_learning(d: Conversation, progress: Progress) -> None:
     """Replay the saved notes into a new learner, then ask the next question."""
     demo = progress.demo
-    d.demo_board, d.seen, d.drops = demo.copy(), demo.copy(), []
+    why = drop_again(d, progress.drops)  # the chips fall again: the board, the camera and 'undo' agree
+    if why is not None and progress.drops:
+        d.robot(f"I could not set your chips up again ({why}); I will go by the board in my notes.")
+    d.seen = demo.copy()
     d.asks = progress.asks
     if not make_learner(d, demo, Lesson(progress.player, progress.asks)):
         return
-    d.progress = Progress(demo.copy(), player=progress.player, asks=progress.asks)
+    d.progress = Progress(demo.copy(), drops=list(d.drops), player=progress.player, asks=progress.asks)
     if not replay(d, progress):
         d.robot("I could not replay your answers exactly, so let's do this way to win again.")
         start_demonstration(d)

@@ -193,26 +193,41 @@ def clear_demonstration(d: Conversation) -> None:
     d.drops = []
 
 
+def drop_again(d: Conversation, drops: list[Drop]) -> str | None:
+    """An empty board, ``drops`` dropped again in the simulation and the board left checked by the camera:
+    board, camera and undo agree again. None when the camera reads that board; else why not (the
+    board is then emptied).
+
+    (The simulation has no "lift a chip out", so taking a chip back or going on
+    from last time's notes both start from an empty board.)"""
+    d.body.clear_board()
+    rows, columns = d.demo_board.rows, d.demo_board.columns
+    expected, kept = Board(rows, columns), []
+    for drop in drops:
+        if 0 <= drop.column < columns and expected.can_drop(drop.column):
+            d.body.person_drop(drop.column, drop.colour)
+            expected.drop(drop.column, drop.colour)
+            kept.append(drop)
+    sight = d.body.look()
+    if sight.confident and sight.board == expected:
+        d.demo_board, d.drops = expected, kept
+        return None
+    d.body.clear_board()
+    d.demo_board, d.drops = Board(rows, columns), []
+    return f"I am not sure what I see ({sight.reason})" if not sight.confident else "I see another board"
+
+
 def undo_drop(d: Conversation) -> None:
     """Take the last chip back and check the board that is left with the camera."""
     if not d.drops:
         d.robot("There is nothing to undo: the board is empty.")
         return
-    last = d.drops.pop()
-    # The simulation has no "lift a chip out": empty the board and drop the rest again.
-    d.body.clear_board()
-    left = Board(d.demo_board.rows, d.demo_board.columns)
-    for drop in d.drops:
-        d.body.person_drop(drop.column, drop.colour)
-        left.drop(drop.column, drop.colour)
-    sight = d.body.look()
-    if not sight.confident or sight.board != left:
-        why = f"I am not sure what I see ({sight.reason})" if not sight.confident else "I see another board"
+    last = d.drops[-1]
+    why = drop_again(d, d.drops[:-1])
+    if why is not None:
         d.robot(f"I took back the {NAME[last.colour]} chip in column {last.column}, but {why}, "
                 "so I emptied the board: please drop your chips again.")
-        clear_demonstration(d)
         return
-    d.demo_board = left
     d.show_board(d.demo_board)
     d.robot(f"I took back the {NAME[last.colour]} chip in column {last.column}.")
 

@@ -99,10 +99,22 @@ def stopped_mid_questions(tmp_path: Path) -> None:
     assert progress_path(d.settings.rules_path).exists() and not d.settings.rules_path.exists()
 
 
+def games_offered(tmp_path: Path) -> Dialogue:
+    """A session of the library of saved games that knows one game: it starts by offering the list."""
+    RuleSet(COLUMN_TRUTH.conditions, extra={"name": "columns"}).save(tmp_path / "games" / "columns.json")
+    settings = Settings(library=tmp_path / "games", pictures_dir=tmp_path / "pictures", picture_width=16,
+                        time_limit=0.05, seed=0)
+    d = Dialogue(FakeBody(), settings, lambda _text: None)
+    d.start()
+    return d
+
+
 def at(phase: Phase, tmp_path: Path) -> Dialogue:
     """``phase`` reached the way a person gets there; the quit question asked from 'another way?',
     the other-game offer after 'players do not take turns', where-is-the-chip after a first
     demonstration chip the camera could not see."""
+    if phase is Phase.GAMES:
+        return games_offered(tmp_path)
     if phase is Phase.RESUME:
         stopped_mid_questions(tmp_path)
     if phase is Phase.QUIT_ASK:
@@ -219,6 +231,10 @@ def test_every_kind_of_answer_in_every_phase(phase: Phase, kind: str, tmp_path: 
 
 def check_kept(d: Dialogue, phase: Phase) -> None:
     """What a session that ends in ``phase`` leaves on disk: the confirmed rule, or the notes to go on from."""
+    if phase is Phase.GAMES:  # nothing taught yet: the saved game as it was
+        assert RuleSet.load(d.settings.library / "columns.json").conditions == COLUMN_TRUTH.conditions
+        assert "Baxter: I haven't learned a way to win yet, so there is nothing to save." in d.transcript
+        return
     rules_path = d.settings.rules_path
     notes = progress_path(rules_path)
     if phase in TAUGHT:
