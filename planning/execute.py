@@ -40,6 +40,7 @@ class Execution:
     column: int
     chip: int
     release_error_m: float        # held chip centre to the slot's centre line, at release
+    release_speed_m_s: float      # the held chip's speed when the suction lets go
     landed_cell: tuple[int, int] | None
     max_tracking_error_rad: float
     sim_s: float
@@ -71,6 +72,7 @@ class ArmDriver:
         self._desired_port = diagram.get_input_port(station.ports["baxter.desired_state"])
         self._actuation_port = diagram.get_input_port(station.ports["baxter.actuation"])
         self._joints = [plant.GetJointByName(j, station.baxter) for j in names]
+        self._right_q = np.array([plant.GetJointByName(j, station.baxter).position_start() for j in RIGHT_ARM])
 
     def _command(self, q: np.ndarray, v: np.ndarray, tau: np.ndarray) -> None:
         self.desired[self.right_slots] = q
@@ -80,8 +82,7 @@ class ArmDriver:
         self._actuation_port.FixValue(self.root, self.feedforward)
 
     def right_positions(self) -> np.ndarray:
-        q = np.array([j.get_angle(self.plant_context) for j in self._joints])
-        return q[self.right_slots]
+        return self.station.plant.GetPositions(self.plant_context)[self._right_q]
 
     def place(self, q_right: np.ndarray) -> None:
         """Put the arm at rest at `q_right` (a fresh simulation's start) and hold it there."""
@@ -100,32 +101,37 @@ class ArmDriver:
         """Executes `plan` carrying station chip `chip`; `slot_line(p_W) -> metres` gives a
         point's distance from the intended slot's centre line (for the release error)."""
         wall0 = time.perf_counter()
-        traj, vel, acc = plan.trajectory, plan.trajectory.derivative(1), plan.trajectory.derivative(2)
+        traj = plan.trajectory
+        ticks = np.arange(int(np.ceil(plan.duration / CONTROL_DT)) + 1)
+        # Each tick's command is the plan half a tick ahead; the tracking error is taken a tick on.
+        t_command = np.minimum((ticks + 0.5) * CONTROL_DT, plan.duration)
+        q_cmd, v_cmd, a_cmd = (traj.vector_values(t_command), traj.derivative(1).vector_values(t_command),
+                               traj.derivative(2).vector_values(t_command))
+        q_ref = traj.vector_values(np.minimum((ticks + 1) * CONTROL_DT, plan.duration))
         t0 = self.root.get_time()
         grasped = released = False
-        release_error = float("nan")
+        release_error = release_speed = float("nan")
         worst = 0.0
-        steps = int(np.ceil(plan.duration / CONTROL_DT))
-        for k in range(steps + 1):
-            t_plan = min((k + 0.5) * CONTROL_DT, plan.duration)
-            q, v, a = (traj.value(t_plan).ravel(), vel.value(t_plan).ravel(), acc.value(t_plan).ravel())
-            self._command(q, v, self.model.inverse_dynamics(q, v, a))
+        for k in ticks:
+            q, v = q_cmd[:, k], v_cmd[:, k]
+            self._command(q, v, self.model.inverse_dynamics(q, v, a_cmd[:, k]))
             t_now = k * CONTROL_DT
             if not grasped and t_now >= plan.grasp_time:
                 self.station.hand.grasp(self.root, chip)
                 grasped = True
             if not released and t_now >= plan.release_time:
                 release_error = float(slot_line(self.station.chips.pose(self.root, chip).translation()))
+                release_speed = float(np.linalg.norm(self.station.plant.EvalBodySpatialVelocityInWorld(
+                    self.plant_context, self.station.chips[chip].body).translational()))
                 self.station.hand.release(self.root)
                 released = True
             self.simulator.AdvanceTo(t0 + (k + 1) * CONTROL_DT)
-            worst = max(worst, float(np.max(np.abs(self.right_positions() - traj.value(min(
-                (k + 1) * CONTROL_DT, plan.duration)).ravel()))))
+            worst = max(worst, float(np.max(np.abs(self.right_positions() - q_ref[:, k]))))
         self._command(traj.value(plan.duration).ravel(), np.zeros(7), np.zeros(7))
         if not self._at_rest(chip):   # it fell while the arm went home; usually settled by now
             self.station.chips.settle(self.simulator, [chip], max_time=SETTLE_MAX_S)
         body_joint = self.station.chips[chip].joint
         if not body_joint.is_locked(self.plant_context):
             body_joint.Lock(self.plant_context)
-        return Execution(plan.column, chip, release_error, self.station.chips.cell_of(self.root, chip), worst,
-                         self.root.get_time() - t0, time.perf_counter() - wall0)
+        return Execution(plan.column, chip, release_error, release_speed, self.station.chips.cell_of(self.root, chip),
+                         worst, self.root.get_time() - t0, time.perf_counter() - wall0)

@@ -65,7 +65,7 @@ class SceneFrames:
         """Distance from the cup tip to a held chip's centre along the tip z (the contract)."""
         return held_chip_offset(self.chip_thickness)
 
-    def with_board_pose(self, X_W_board_measured: RigidTransform, X_W_board_model: RigidTransform) -> "SceneFrames":
+    def with_board_pose(self, X_W_board_measured: RigidTransform, X_W_board_model: RigidTransform) -> SceneFrames:
         """The same scene with the board (its slots and obstacle shapes) moved from
         its modelled pose to a measured one."""
         X_move = X_W_board_measured @ X_W_board_model.inverse()
@@ -125,6 +125,11 @@ class PlanningModel:
         self.lower = plant.GetPositionLowerLimits()[self.right_index]
         self.upper = plant.GetPositionUpperLimits()[self.right_index]
         self.velocity_limits = plant.GetVelocityUpperLimits()[self.right_index]
+        self._no_forces = MultibodyForces(plant)
+        self.effort_limits = np.zeros(plant.num_velocities())   # every joint, in velocity order
+        for index in plant.GetJointActuatorIndices(self.baxter):
+            actuator = plant.get_joint_actuator(index)
+            self.effort_limits[actuator.joint().velocity_start()] = actuator.effort_limit()
 
     def _q_index(self, joint: str) -> int:
         return self.plant.GetJointByName(joint, self.baxter).position_start()
@@ -151,7 +156,7 @@ class PlanningModel:
         v[self.right_v_index] = v_right
         a[self.right_v_index] = a_right
         self.plant.SetVelocities(self.plant_context, v)
-        tau = self.plant.CalcInverseDynamics(self.plant_context, a, MultibodyForces(self.plant))
+        tau = self.plant.CalcInverseDynamics(self.plant_context, a, self._no_forces)
         return tau[self.right_v_index]
 
     def clearances(self, q_right: np.ndarray, max_distance: float = 0.2) -> dict[str, float]:

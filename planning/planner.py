@@ -7,11 +7,7 @@ from pydrake.math import RigidTransform
 
 from planning.ik import PoseCache
 from planning.model import PlanningModel, SceneFrames
-from planning.trajectory import MovePlan, plan_move
-
-
-class PlanningError(RuntimeError):
-    """A move failed its check before running (collision, limits)."""
+from planning.trajectory import MovePlan, PlanningError, plan_move
 
 
 class ColumnPlanner:

@@ -19,7 +19,7 @@ from planning.ik import AXIS_TOLERANCE, POSITION_TOLERANCE, PoseCache, column_ta
 from planning.model import PlanningModel
 from planning.planner import ColumnPlanner
 from planning.scene_frames import frames_from_plant
-from planning.trajectory import CHECK_CLEARANCE
+from planning.trajectory import ACCELERATION_LIMITS, CHECK_CLEARANCE
 
 # Published values (docs/baxter.md): lower, upper, velocity, effort.
 PUBLISHED = {
@@ -127,11 +127,21 @@ def test_planned_moves_respect_limits_and_clearance(planner):
         traj = plan.trajectory
         np.testing.assert_allclose(traj.value(0).ravel(), planner.home, atol=1e-12)
         np.testing.assert_allclose(traj.value(traj.end_time()).ravel(), planner.home, atol=1e-12)
-        v = traj.derivative(1)
+        v, a = traj.derivative(1), traj.derivative(2)
+        assert np.allclose(v.value(plan.grasp_time).ravel(), 0, atol=1e-9)
         assert np.allclose(v.value(plan.release_time).ravel(), 0, atol=1e-9)
         ts = np.linspace(0, traj.end_time(), 400)
-        speeds = np.array([np.abs(v.value(t).ravel()) for t in ts])
-        assert np.all(speeds <= planner.model.velocity_limits + 1e-9)
+        speeds = np.abs(v.vector_values(ts))
+        assert np.all(speeds <= planner.model.velocity_limits[:, None] + 1e-9)
+        assert np.all(np.abs(a.vector_values(ts)) <= 1.01 * ACCELERATION_LIMITS[:, None])
+        right = planner.model.right_v_index
+        for t in ts[::4]:
+            tau = planner.model.inverse_dynamics(traj.value(t).ravel(), v.value(t).ravel(), a.value(t).ravel())
+            assert np.all(np.abs(tau) <= planner.model.effort_limits[right]), (t, tau)
+        # TOPPRA's timing does not stop the arm at the via points (lift, hover, retreat).
+        for name, t0, t1, _ in plan.segments:
+            if name.endswith("(blend)"):
+                assert np.linalg.norm(v.value(0.5 * (t0 + t1)).ravel()) > 0.5, name
 
 
 def test_trajectory_check_every_column_lands():
