@@ -8,13 +8,18 @@ directives:
     file: package://c4drake/scene.dmd.yaml
 
 # A discrete plant. The chips' own contact settings (point stiffness, dissipation)
-# are in their model files; these are the plant-wide ones (Drake's defaults).
+# are in their model files; these are the plant-wide ones. The largest time step
+# that keeps every dropped chip in its cell, dividing the arm's 5 ms control period
+# (1.5 ms loses top-row drops); friction regularised at 3 mm/s instead of Drake's
+# 0.1 mm/s, which halves the solver's work for resting stacks; output ports computed
+# when asked, not after every step. Measurements: docs/drake.md.
 plant_config:
-  time_step: 0.001
+  time_step: 0.00125
   contact_model: hydroelastic_with_fallback
   discrete_contact_approximation: lagged
   penetration_allowance: 0.001
-  stiction_tolerance: 0.0001
+  stiction_tolerance: 0.003
+  use_sampled_output_ports: false
 
 # Render engines by name (VTK renders headless); no lights: the camera headlight.
 renderers:
