@@ -19,7 +19,6 @@ from pydrake.multibody.tree import ModelInstanceIndex
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder
 from pydrake.systems.sensors import ApplyCameraConfig, RgbdSensor
-from pydrake.visualization import AddDefaultVisualization
 
 from c4drake.sim.chips import Chips, chip_bodies, chip_shape
 from c4drake.sim.errors import StationError
@@ -133,6 +132,8 @@ def build_station(scenario: Scenario | None = None, *, with_robot: bool = True, 
     ports["body_poses"] = builder.ExportOutput(plant.get_body_poses_output_port(), "body_poses")
     ports["query_object"] = builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
     if meshcat is not None:
+        from pydrake.visualization import AddDefaultVisualization  # imports matplotlib: 0.4 s, only for Meshcat
+
         AddDefaultVisualization(builder, meshcat=meshcat)
     diagram = builder.Build()
     diagram.set_name("c4drake_station")
