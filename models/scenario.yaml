@@ -30,9 +30,10 @@ renderers:
 # each posed at its optical frame of the directives (z forward, x right, y down).
 cameras:
   robot_camera:
-    # some margin around the board for a moved one
-    width: 640
-    height: 480
+    # some margin around the board for a moved one; 480 x 360 reads every bench board
+    # (320 x 240 misses some in dim light) in about half the time of 640 x 480
+    width: 480
+    height: 360
     focal: !FovDegrees { y: 45 }
     clipping_near: 0.05
     clipping_far: 6.0

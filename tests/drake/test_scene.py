@@ -25,10 +25,10 @@ def test_the_scenario_sets_the_plant_and_the_cameras(station):
     assert station.plant.time_step() == 0.00125
     assert not station.plant.has_sampled_output_ports()
     assert station.plant.get_discrete_contact_approximation() == DiscreteContactApproximation.kLagged
-    for name, fov_y in (("robot_camera", 45), ("person_camera", 34)):
+    for name, fov_y, size in (("robot_camera", 45, (480, 360)), ("person_camera", 34, (640, 480))):
         sensor = station.cameras[name]
         info = sensor.default_color_render_camera().core().intrinsics()
-        assert (info.width(), info.height()) == (640, 480)
+        assert (info.width(), info.height()) == size
         assert info.fov_y() == pytest.approx(math.radians(fov_y))
         X_WOptical = station.plant.GetFrameByName(f"{name}_optical").GetFixedPoseInBodyFrame()
         assert sensor.default_X_PB().IsExactlyEqualTo(X_WOptical)

@@ -202,5 +202,6 @@ def test_render_and_read_commands_round_trip(tmp_path, capsys):
     assert cli.main(["read", str(tmp_path / "blank.png")]) == 1
     assert "not sure" in capsys.readouterr().err
     (tmp_path / "bad.txt").write_text("YY\n")
+    before = load_png(out)
     assert cli.main(["render", str(tmp_path / "bad.txt"), "--out", str(out)]) == 2
-    assert load_png(out).shape == (480, 640, 3)
+    assert np.array_equal(load_png(out), before)   # a failed render leaves the old picture alone
