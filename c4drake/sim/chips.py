@@ -101,7 +101,7 @@ class Chips:
         self._static_geometry = [gid for name in STATIC_MODELS
                                  for body_index in plant.GetBodyIndices(plant.GetModelInstanceByName(name))
                                  for gid in plant.GetCollisionGeometriesForBody(plant.get_body(body_index))]
-        self._filters: set = set()
+        self._filters: dict[Any, frozenset[int]] = {}   # transient filter id -> the locked chips it covers
 
     def __getitem__(self, index: int) -> ChipHandle:
         return self.handles[index]
@@ -124,17 +124,21 @@ class Chips:
         context skips them, while free chips and the robot still touch everything.
         """
         pc = self._plant_context(root_context)
+        locked = frozenset(chip.index for chip in self.handles if chip.joint.is_locked(pc))
         sg = self.scene_graph.GetMyMutableContextFromRoot(root_context)
         manager = self.scene_graph.collision_filter_manager(sg)
-        # Filter ids are unique across contexts: drop the one that is active in this context.
+        # Filter ids are unique across contexts: the one active here, if it already filters
+        # these chips, stays; otherwise it goes.
         for old in [f for f in self._filters if manager.IsActive(f)]:
+            if self._filters[old] == locked:
+                return
             manager.RemoveDeclaration(old)
-            self._filters.discard(old)
+            del self._filters[old]
         group = list(self._static_geometry)
-        for chip in self.handles:
-            if chip.joint.is_locked(pc):
-                group += self.plant.GetCollisionGeometriesForBody(chip.body)
-        self._filters.add(manager.ApplyTransient(CollisionFilterDeclaration().ExcludeWithin(GeometrySet(group))))
+        for index in sorted(locked):
+            group += self.plant.GetCollisionGeometriesForBody(self.handles[index].body)
+        declaration = CollisionFilterDeclaration().ExcludeWithin(GeometrySet(group))
+        self._filters[manager.ApplyTransient(declaration)] = locked
 
     def store_all(self, root_context: Context) -> None:
         """Every chip parked and locked."""
@@ -239,12 +243,13 @@ class Chips:
 
     # -- moving chips -------------------------------------------------------
     def _place(self, plant_context: Context, chip: ChipHandle, X_W: RigidTransform, lock: bool) -> None:
-        if chip.joint.is_locked(plant_context):
-            chip.joint.Unlock(plant_context)
+        """Put a chip at rest at X_W, locked or free (a locked body's pose can be set as it is)."""
         self.plant.SetFreeBodyPose(plant_context, chip.body, X_W)
         self.plant.SetFreeBodySpatialVelocity(plant_context, chip.body, SpatialVelocity.Zero())
-        if lock:
+        if lock and not chip.joint.is_locked(plant_context):
             chip.joint.Lock(plant_context)
+        elif not lock and chip.joint.is_locked(plant_context):
+            chip.joint.Unlock(plant_context)
 
     def park(self, root_context: Context, index: int) -> None:
         """Put a chip back in storage (locked)."""
