@@ -31,7 +31,7 @@ renderers:
 cameras:
   robot_camera:
     # some margin around the board for a moved one; 480 x 360 reads every bench board
-    # (320 x 240 misses some in dim light) in about half the time of 640 x 480
+    # (320 x 240 misses some in dim light), in about half the time of 640 x 480
     width: 480
     height: 360
     focal: !FovDegrees { y: 45 }
@@ -44,9 +44,11 @@ cameras:
     renderer_name: vtk
     depth: true
   person_camera:
-    # the person looks closer
-    width: 640
-    height: 480
+    # the person looks closer; 480 x 360, as the robot camera: a picture costs about
+    # 45 ns a pixel before anything is drawn (docs/drake.md), and the terminal shows it
+    # at most 56 characters wide
+    width: 480
+    height: 360
     focal: !FovDegrees { y: 34 }
     clipping_near: 0.05
     clipping_far: 6.0

@@ -25,10 +25,10 @@ def test_the_scenario_sets_the_plant_and_the_cameras(station):
     assert station.plant.time_step() == 0.00125
     assert not station.plant.has_sampled_output_ports()
     assert station.plant.get_discrete_contact_approximation() == DiscreteContactApproximation.kLagged
-    for name, fov_y, size in (("robot_camera", 45, (480, 360)), ("person_camera", 34, (640, 480))):
+    for name, fov_y in (("robot_camera", 45), ("person_camera", 34)):
         sensor = station.cameras[name]
         info = sensor.default_color_render_camera().core().intrinsics()
-        assert (info.width(), info.height()) == size
+        assert (info.width(), info.height()) == (480, 360)
         assert info.fov_y() == pytest.approx(math.radians(fov_y))
         X_WOptical = station.plant.GetFrameByName(f"{name}_optical").GetFixedPoseInBodyFrame()
         assert sensor.default_X_PB().IsExactlyEqualTo(X_WOptical)
@@ -38,7 +38,7 @@ def test_a_camera_changes_by_an_edit_of_the_scenario():
     st = build_station(load_scenario(data="cameras: {robot_camera: {width: 320, height: 240}}"), with_robot=False)
     context = st.create_context()
     assert st.diagram.GetOutputPort("robot_camera.rgb_image").Eval(context).data.shape[:2] == (240, 320)
-    assert st.diagram.GetOutputPort("person_camera.rgb_image").Eval(context).data.shape[:2] == (480, 640)
+    assert st.diagram.GetOutputPort("person_camera.rgb_image").Eval(context).data.shape[:2] == (360, 480)
 
 
 def test_geometry_read_from_the_model_is_to_scale(station):
