@@ -83,6 +83,7 @@ class Renderer:
         self.station = build_station(lit_scenario(lighting), with_robot=with_robot, spare_chips=True,
                                      occluder=True, board_pose=board_pose)
         self.context = self.station.create_context()
+        self._posed: Board | None = None   # the board the chips stand for now
 
     def camera_pose(self, view: str = "robot") -> RigidTransform:
         """The camera's current world pose (X_WC; camera z forward, x right, y down)."""
@@ -123,8 +124,13 @@ class Renderer:
         self.station.place_occluder(self.context, X_W)
 
     def render(self, board: Board, view: str = "person") -> np.ndarray:
-        """(H, W, 3) uint8 RGB picture of `board` from the person's or the robot's camera."""
-        self.station.chips.set_board(self.context, board)
+        """(H, W, 3) uint8 RGB picture of `board` from the person's or the robot's camera.
+
+        The chips are posed only for a board other than the last one: posing invalidates
+        every camera's picture, and a view of the same scene is then Drake's cached image."""
+        if self._posed is None or board != self._posed:
+            self.station.chips.set_board(self.context, board)
+            self._posed = board.copy()
         return render_state(self.station, self.context, view)
 
 
