@@ -20,7 +20,7 @@ from planning.execute import ArmDriver, without_rendering
 from planning.ik import IkError
 from planning.planner import ColumnPlanner, slot_line_distance
 from planning.scene_frames import board_body_pose, frames_from_plant
-from planning.trajectory import CHECK_CLEARANCE, plan_move
+from planning.trajectory import CHECK_CLEARANCE, PlanningError, plan_move
 
 MAX_RELEASE_ERROR_M = 0.003
 
@@ -80,9 +80,13 @@ def _check_column(station, planner: ColumnPlanner, column: int, X_W_true_slot: R
     t0 = time.perf_counter()
     nan = float("nan")
     try:
-        plan = plan_move(planner.model, planner.poses.column(column))
+        poses = planner.poses.column(column)
     except IkError as e:
         return ColumnCheck(column, False, False, nan, nan, nan, nan, None, time.perf_counter() - t0, str(e))
+    try:
+        plan = plan_move(planner.model, poses)
+    except PlanningError as e:
+        return ColumnCheck(column, True, False, nan, nan, nan, nan, None, time.perf_counter() - t0, str(e))
     r = plan.report
     limits_ok = bool(r["limits_ok"] and r["peak_speed_ratio"] <= 1.0)
     if not (limits_ok and r["collision_free"]):

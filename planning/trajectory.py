@@ -19,6 +19,7 @@ then go (the arm then stops at every waypoint).
 """
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass, field
 from itertools import pairwise
 
@@ -41,6 +42,8 @@ VIA_POINTS = ("lift", "hover", "retreat")
 # Blend radius at a via point, as a fraction of half the shorter line at that corner, tried in turn.
 BLEND_FRACTIONS = (0.9, 0.45, 0.0)
 GRID = CalcGridPointsOptions(max_err=1e-3, max_iter=100, max_seg_length=0.02, min_points=40)
+ACCELERATION_TOLERANCE = 1.01   # checked peak over ACCELERATION_LIMITS a plan may reach
+KNOT_SIDE = 1e-4            # path length (rad) between a curvature jump and the grid points beside it
 
 
 class PlanningError(RuntimeError):
@@ -142,17 +145,31 @@ def joint_limits(model: PlanningModel) -> tuple[np.ndarray, np.ndarray, np.ndarr
 
 
 def time_path(model: PlanningModel, path: Path) -> PiecewisePolynomial:
-    """s(t): the fastest rest-to-rest traversal of `path` within `joint_limits`."""
-    grid = np.union1d(Toppra.CalcGridPoints(path.q, GRID), path.q.get_segment_times())
-    toppra = Toppra(path.q, model.plant, grid)
+    """s(t): the fastest rest-to-rest traversal of `path` within `joint_limits`.
+
+    TOPPRA's forward pass is numerically fragile where the path's curvature jumps (a line
+    meets a blend): the grid first holds those knots, so the limits hold exactly across
+    them; when that fails, grid points just beside them; then its own grid alone (where
+    the limits may be exceeded within a blend, which `check_move` reports)."""
+    knots = np.array(path.q.get_segment_times())[1:-1]
+    grid = Toppra.CalcGridPoints(path.q, GRID)
+    beside = np.concatenate([knots - KNOT_SIDE, knots + KNOT_SIDE])
     velocity, acceleration, effort = joint_limits(model)
-    toppra.AddJointVelocityLimit(-velocity, velocity)
-    toppra.AddJointAccelerationLimit(-acceleration, acceleration)
-    toppra.AddJointTorqueLimit(-effort, effort)
-    s = toppra.SolvePathParameterization()
-    if s is None:
-        raise PlanningError(f"TOPPRA found no timing for the path {path.pieces[0].name} ... {path.pieces[-1].name}")
-    return s
+    drake_log = logging.getLogger("drake")
+    level = drake_log.level
+    drake_log.setLevel(logging.CRITICAL)   # a failed attempt logs an error; the next grid follows
+    try:
+        for points in (np.union1d(grid, knots), np.union1d(grid, beside), grid):
+            toppra = Toppra(path.q, model.plant, points)
+            toppra.AddJointVelocityLimit(-velocity, velocity)
+            toppra.AddJointAccelerationLimit(-acceleration, acceleration)
+            toppra.AddJointTorqueLimit(-effort, effort)
+            s = toppra.SolvePathParameterization()
+            if s is not None:
+                return s
+    finally:
+        drake_log.setLevel(level)
+    raise PlanningError(f"TOPPRA found no timing for the path {path.pieces[0].name} ... {path.pieces[-1].name}")
 
 
 def _runs(points: list[Waypoint], fraction: float) -> list[list[Waypoint]]:
@@ -210,19 +227,33 @@ def timed_move(model: PlanningModel, points: list[Waypoint], fraction: float) ->
 def plan_move(model: PlanningModel, poses: ColumnPoses) -> MovePlan:
     """Times the waypoints into one trajectory and checks it (see `check_move`).
 
-    Blends are tried largest first; one is kept only if the checked trajectory stays
-    within the speed limits and clearances; otherwise they shrink and finally go."""
+    Blends are tried largest first; one is kept only if TOPPRA times it and the checked
+    trajectory stays within the speed and acceleration limits and the clearances;
+    otherwise they shrink and finally go. Raises PlanningError when not even the
+    unblended move can be timed."""
     points = move_waypoints(poses)
-    plan = None
+    plan, failure = None, None
     for fraction in BLEND_FRACTIONS:
-        traj, segments, switches = timed_move(model, points, fraction)
+        try:
+            traj, segments, switches = timed_move(model, points, fraction)
+        except PlanningError as e:
+            failure = e
+            continue
         plan = MovePlan(poses.column, traj, grasp_time=switches["pick"], release_time=switches["release"],
                         segments=segments)
         plan.report = check_move(model, plan)
         plan.report["blend_fraction"] = fraction
-        if plan.report["peak_speed_ratio"] <= 1.0 and plan.report["collision_free"]:
+        if within_limits(plan.report) and plan.report["collision_free"]:
             break
+    if plan is None:
+        raise PlanningError(f"column {poses.column}: {failure}")
     return plan
+
+
+def within_limits(report: dict) -> bool:
+    """The checked speeds within the published limits, accelerations within ours (up to
+    the cubic's rounding between TOPPRA's grid times)."""
+    return report["peak_speed_ratio"] <= 1.0 and report["peak_acceleration_ratio"] <= ACCELERATION_TOLERANCE
 
 
 def contact_windows(segments: list[tuple[str, float, float, bool]]) -> list[tuple[float, float]]:

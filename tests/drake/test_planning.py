@@ -19,7 +19,7 @@ from planning.ik import AXIS_TOLERANCE, POSITION_TOLERANCE, PoseCache, column_ta
 from planning.model import PlanningModel
 from planning.planner import ColumnPlanner
 from planning.scene_frames import frames_from_plant
-from planning.trajectory import ACCELERATION_LIMITS, CHECK_CLEARANCE
+from planning.trajectory import ACCELERATION_LIMITS, ACCELERATION_TOLERANCE, CHECK_CLEARANCE
 
 # Published values (docs/baxter.md): lower, upper, velocity, effort.
 PUBLISHED = {
@@ -133,7 +133,7 @@ def test_planned_moves_respect_limits_and_clearance(planner):
         ts = np.linspace(0, traj.end_time(), 400)
         speeds = np.abs(v.vector_values(ts))
         assert np.all(speeds <= planner.model.velocity_limits[:, None] + 1e-9)
-        assert np.all(np.abs(a.vector_values(ts)) <= 1.01 * ACCELERATION_LIMITS[:, None])
+        assert np.all(np.abs(a.vector_values(ts)) <= ACCELERATION_TOLERANCE * ACCELERATION_LIMITS[:, None])
         right = planner.model.right_v_index
         for t in ts[::4]:
             tau = planner.model.inverse_dynamics(traj.value(t).ravel(), v.value(t).ravel(), a.value(t).ravel())
