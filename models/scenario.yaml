@@ -8,13 +8,13 @@ directives:
     file: package://c4drake/scene.dmd.yaml
 
 # A discrete plant. The chips' own contact settings (point stiffness, dissipation)
-# are in their model files; these are the plant-wide ones. The largest time step
-# that keeps every dropped chip in its cell, dividing the arm's 5 ms control period
-# (1.5 ms loses top-row drops); friction regularised at 3 mm/s instead of Drake's
-# 0.1 mm/s, which halves the solver's work for resting stacks; output ports computed
-# when asked, not after every step. Measurements: docs/drake.md.
+# are in their model files; these are the plant-wide ones. 1 ms is the largest time
+# step that keeps the dropped chips in their cells (1.25 ms bounces more top-row drops
+# out of the slot, 1.5 ms many); friction is regularised at 3 mm/s instead of Drake's
+# 0.1 mm/s, which halves the solver's work for resting stacks; output ports are
+# computed when asked, not after every step. Measurements: docs/drake.md.
 plant_config:
-  time_step: 0.00125
+  time_step: 0.001
   contact_model: hydroelastic_with_fallback
   discrete_contact_approximation: lagged
   penetration_allowance: 0.001

@@ -22,7 +22,7 @@ def test_models_registered_and_found():
 
 
 def test_the_scenario_sets_the_plant_and_the_cameras(station):
-    assert station.plant.time_step() == 0.00125
+    assert station.plant.time_step() == 0.001
     assert not station.plant.has_sampled_output_ports()
     assert station.plant.get_discrete_contact_approximation() == DiscreteContactApproximation.kLagged
     for name, fov_y in (("robot_camera", 45), ("person_camera", 34)):
