@@ -66,7 +66,8 @@ def test_a_pick_planned_2_cm_off_fails_is_said_planned_again_and_lands(robot_at_
     assert not first.held and abs(first.sideways_m - 0.02) < 0.002
     assert second.held and second.sideways_m < 1e-3
     assert len(report.retried) == 1 and "did not take hold of my chip in the feeder" in report.retried[0]
-    assert "20." in report.retried[0] and "so I planned the pick again" in report.retried[0]
+    assert f"{1000 * first.sideways_m:.1f} mm sideways" in report.retried[0]
+    assert "so I planned the pick again" in report.retried[0]
     assert report.ok and report.landed_column == 3 and report.message == ""
     assert [e.chip for e in report.executions] == [first.chip] * 2  # the chip left in the cradle, picked again
     expected = Board.from_moves([3])
