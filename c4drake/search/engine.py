@@ -28,6 +28,7 @@ from c4drake.search.classic import ClassicProver, book_move, is_classic, shared_
 from c4drake.search.levels import (
     FIXED_DEPTH,
     LOST_COUNT_SHARE,
+    LOST_PROOF_SHARE,
     PAPER_WEIGHTS,
     REDEEPEN_SHARE,
     SCAN_SHARE,
@@ -111,8 +112,10 @@ class Engine:
         # the classic game at level perfect: the first moves from a solved book, the
         # win/draw/loss solve by the classic solver (3-7x faster than the general kernel)
         classic = is_classic(rules)
-        # delayed take-even checks the strong levels' moves in rules of its kind (the classic game has its solver)
+        # delayed take-even checks the strong levels' moves (not in the classic game: it has its solver);
+        # in ways to lose of its kind it is asked about the position first (LOST_PROOF_SHARE)
         self.take_even_checks = not classic and take_even.applies(rules)
+        self.take_even_proves = take_even.kind(rules) == take_even.LOSSES
         self.book: OpeningBook | None = default_book() if classic else None
         self.classic: ClassicProver | None = (ClassicProver(shared_solver(), self.search)
                                               if classic and not self.compiled.pure else None)
@@ -125,8 +128,7 @@ class Engine:
             self.classic.clear()
 
     # -- playing ------------------------------------------------------------
-    def choose(self, board: Board, player: int, level: Level = 5, time_limit: float = 2.0,
-               rng: Any = None) -> Choice:
+    def choose(self, board: Board, player: int, level: Level = 5, time_limit: float = 2.0, rng: Any = None) -> Choice:
         """Pick a column for ``player`` at a difficulty ``level`` (see :mod:`c4drake.search.levels`)."""
         level = _normal_level(level)
         pos = self.search.position(board, player)
@@ -137,10 +139,10 @@ class Engine:
             plan = FIXED_DEPTH[level]
             choice = self._fixed_depth(pos, plan, rng if seeded or not plan.paper else None, t0)
         else:
-            refutes = functools.partial(take_even.refutes, self.rules, board, player) \
-                if self.take_even_checks else None
-            choice = self._strong(pos, STRONG[level], rng if seeded else None, t0,
-                                  take_even.solve(self.rules, board, player), refutes)
+            refutes = functools.partial(take_even.refutes, self.rules, board, player) if self.take_even_checks else None
+            proved = take_even.solve(self.rules, board, player,
+                                     deadline=t0 + LOST_PROOF_SHARE * time_limit if self.take_even_proves else None)
+            choice = self._strong(pos, STRONG[level], rng if seeded else None, t0, proved, refutes)
         choice.reason = self.reason(board, player, choice.column)
         return choice
 

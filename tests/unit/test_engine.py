@@ -43,7 +43,8 @@ def test_every_level_plays_a_legal_move(name):
         for level in LEVELS:
             choice = eng.choose(board, player, level=level, time_limit=0.2, rng=random.Random(1))
             assert board.can_drop(choice.column)
-            assert choice.nodes > 0 and choice.depth >= 1
+            # a search, or a proof (take-even's is a check of the rules, not the kernel's nodes)
+            assert (choice.nodes > 0 or choice.proof is not None) and choice.depth >= 1
 
 
 @pytest.mark.parametrize("level", ["paper", 2, 3, 4, 5, "perfect"])

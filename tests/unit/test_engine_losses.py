@@ -69,6 +69,18 @@ def test_strong_levels_play_and_say_what_take_even_proves(misere):
     assert (guess.value, guess.exact) in ((None, False), (-1, True))
 
 
+def test_strong_levels_prove_an_opening_lost_before_they_check_its_moves(misere):
+    """After "26" plain take-even proves nothing and refuting yellow's moves one by one does not
+    finish in a second, but delayed take-even proves the position lost in about 0.05 s: the
+    strong levels say so, and play the lost position for red's mistakes."""
+    board = Board.from_moves("26")
+    assert take_even.solve(misere.rules, board, YELLOW) is None
+    for level in (5, "perfect"):
+        choice = misere.choose(board, YELLOW, level=level, time_limit=1.0)
+        assert (choice.value, choice.exact, choice.proof) == (-1, True, "loss"), level
+        assert choice.column in board.legal_moves()
+
+
 def _winning_replies(engine: Engine, board: Board, column: int) -> tuple[int, int]:
     """How many of red's replies to yellow's ``column`` are proved to win for red, of how many."""
     after = board.copy()
