@@ -71,6 +71,13 @@ def applies(rules: RuleSet) -> bool:
     return kind(rules) != 0
 
 
+def can_lose(rules: RuleSet, player: int) -> bool:
+    """Whether ``player`` can lose at all under rules of take-even's kind: the other side has a
+    way to win, or it has a way to lose. Under one side's rules alone (a diagonal of three
+    for yellow) the search for the other side's loss would search its whole tree for nothing."""
+    return bool(rules.placements[other(player)] or rules.loss_placements[player])
+
+
 @functools.cache
 def _columns(rows: int, columns: int) -> tuple[tuple[int, ...], int]:
     """Each column's cell bits, and the bits of every cell with an even row index."""
@@ -176,6 +183,8 @@ def parity_loss(rules: RuleSet, board: Board, loser: int, to_move: int, deadline
     what was proved for a later call with the same loser."""
     if not applies(rules):
         return None
+    if not can_lose(rules, loser):
+        return False
     try:
         return _parity(rules, _Play(board), loser, to_move, {} if memo is None else memo, deadline, free)
     except _OutOfTime:

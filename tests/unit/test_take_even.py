@@ -152,3 +152,15 @@ def test_delayed_take_even_proves_misere_after_two_chips_in_two_columns() -> Non
     assert take_even.parity_loss(misere, later, YELLOW, YELLOW, soon) is False
     assert take_even.parity_loss(misere, later, YELLOW, YELLOW, soon, free=1) is True
     assert take_even.solve(misere, later, YELLOW, deadline=soon).value == -1
+
+
+def test_a_side_that_cannot_lose_is_never_searched_for_a_loss() -> None:
+    """Under a diagonal of three for yellow alone red cannot win, so delayed take-even answers
+    at once that yellow is not lost, even with no time left, and proves red's losses as before."""
+    diag3 = RuleSet([Condition("y-diag3", ((0, 0, "own"), (1, 1, "own"), (2, 2, "own")), "any", (YELLOW,))])
+    board = Board.from_moves("011110")
+    assert not take_even.can_lose(diag3, YELLOW) and take_even.can_lose(diag3, RED)
+    assert take_even.parity_loss(diag3, board, YELLOW, YELLOW, time.perf_counter() - 1) is False
+    assert take_even.parity_loss(diag3, board, RED, YELLOW, time.perf_counter() - 1) is None  # out of time
+    assert take_even.parity_loss(diag3, board, RED, YELLOW, time.perf_counter() + 30, free=2) is True
+    assert all(take_even.can_lose(variant("misere"), player) for player in (YELLOW, RED))
