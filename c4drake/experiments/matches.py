@@ -15,6 +15,7 @@ from dataclasses import asdict, dataclass, field
 from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.game.match import opening, play_game
 from c4drake.game.rules import RuleSet
+from c4drake.search.deeper import prove_deeper
 from c4drake.search.engine import Engine
 from c4drake.search.levels import Level
 
@@ -47,14 +48,14 @@ def _level_chooser(engine: Engine, level: Level, time_limit: float, rng: random.
 def lost_from_the_start(engine: Engine, board: Board, side: int, prove_time: float) -> bool:
     """Whether the engine proves, within ``prove_time``, that ``side`` cannot avoid losing from
     ``board`` (yellow to move after the opening moves), by the strongest proof it has
-    (:meth:`Engine.prove`: the opening book and the classic solver in the classic game)."""
+    (:meth:`Engine.prove`: the opening book and the classic solver in the classic game), at the
+    position or a move or two on (:func:`c4drake.search.deeper.prove_deeper`)."""
     to_move = YELLOW if sum(board.heights) % 2 == 0 else RED
-    proved = engine.prove(board, to_move, prove_time)
-    return proved is not None and proved.value == (-1 if to_move == side else 1)
+    return prove_deeper(engine, board, to_move, prove_time) == (-1 if to_move == side else 1)
 
 
 def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, time_limit: float = 1.0,
-               seed: int = 0, prove_time: float = 20.0) -> MatchResult:
+               seed: int = 0, prove_time: float = 180.0) -> MatchResult:
     """``games`` games of ``level_a`` against ``level_b`` (see the module docstring)."""
     openings = random.Random(seed)
     engines = {"a": Engine(rules), "b": Engine(rules)}
