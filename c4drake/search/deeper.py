@@ -31,7 +31,7 @@ def prove_deeper(engine: Engine, board: Board, player: int, time_limit: float) -
     proved = engine.prove(board, player, ROOT_SHARE * time_limit)
     if proved is not None:
         return proved.value
-    known: dict[str, int] = {}  # what a shorter pass proved, by the moves that reach it
+    known: dict[Board, int] = {}  # what a shorter pass proved, by position (however it was reached)
     for plies, leaf in enumerate(LEAF_LIMITS, start=1):
         value = _value(engine, board.copy(), player, plies, deadline, leaf, known)
         if value is not None:
@@ -40,11 +40,10 @@ def prove_deeper(engine: Engine, board: Board, player: int, time_limit: float) -
 
 
 def _value(engine: Engine, board: Board, player: int, plies: int, deadline: float, leaf: float,
-           known: dict[str, int]) -> int | None:
+           known: dict[Board, int]) -> int | None:
     """The value for ``player`` from the proofs ``plies`` moves on (0: this position's own)."""
-    key = "".join(str(c) for _, c in board.history)
-    if key in known:
-        return known[key]
+    if board in known:
+        return known[board]
     left = deadline - time.perf_counter()
     if left <= 0:
         return None
@@ -54,12 +53,12 @@ def _value(engine: Engine, board: Board, player: int, plies: int, deadline: floa
     else:
         value = _from_moves(engine, board, player, plies, deadline, leaf, known)
     if value is not None:
-        known[key] = value
+        known[board.copy()] = value  # a copy: the board itself is played on
     return value
 
 
 def _from_moves(engine: Engine, board: Board, player: int, plies: int, deadline: float, leaf: float,
-                known: dict[str, int]) -> int | None:
+                known: dict[Board, int]) -> int | None:
     first = engine.choose(board, player, level=5, time_limit=min(0.5, max(deadline - time.perf_counter(), 0.01)))
     values: list[int | None] = []
     for column in [first.column] + [c for c in board.legal_moves() if c != first.column]:
