@@ -50,7 +50,7 @@ def lost_from_the_start(engine: Engine, board: Board, side: int, prove_time: flo
     ``board`` (yellow to move after the opening moves), by the strongest proof it has
     (:meth:`Engine.prove`: the opening book and the classic solver in the classic game), at the
     position or a move or two on (:func:`c4drake.search.deeper.prove_deeper`)."""
-    to_move = YELLOW if sum(board.heights) % 2 == 0 else RED
+    to_move = board.to_move()
     return prove_deeper(engine, board, to_move, prove_time) == (-1 if to_move == side else 1)
 
 
