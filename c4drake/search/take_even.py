@@ -50,6 +50,9 @@ FREE_MOVES = 1  # moves of its choice delayed take-even's winner may make before
 PLIES = 2  # how far :func:`solve` looks for a take-even position: one move each, at most 49 checks
 
 
+# what delayed take-even proved, per loser: the same rules' later calls (a game's next moves) reuse it
+Memos = dict[int, dict]
+MEMO_CAP = 400_000  # positions kept in all, about 75 MB (:func:`bounded`)
 WINS, LOSSES = 1, 2  # the kinds of rules take-even reasons about (kernel tables' geo[take_even])
 
 
@@ -64,6 +67,14 @@ def kind(rules: RuleSet) -> int:
     if losses:
         return LOSSES if all(pl.other == 0 and pl.empty == 0 for pl in losses) else 0
     return WINS if all(pl.empty == 0 for pl in wins) else 0
+
+
+def bounded(memos: Memos) -> Memos:
+    """``memos``, emptied first once they hold over ``MEMO_CAP`` positions: an engine keeps them
+    from move to move and game to game, and a proof of a million positions must not stay."""
+    if sum(map(len, memos.values())) > MEMO_CAP:
+        memos.clear()
+    return memos
 
 
 def applies(rules: RuleSet) -> bool:
@@ -218,9 +229,33 @@ class _Play:
         self.chips[player] &= ~(1 << bit(self.heights[column], column, self.rows))
 
 
+def _key(chips: dict[int, int], to_move: int, free: int) -> tuple[int, int, int, int]:
+    """What :func:`_parity` remembers a position by (the loser is the memo's own)."""
+    return chips[YELLOW], chips[RED], to_move, free
+
+
+def _remembered(rules: RuleSet, board: Board, to_move: int, losing: dict, winning: dict) -> Solved | None:
+    """The value of ``board`` where earlier calls already proved it (``losing``: ``to_move``
+    lost, with any number of free moves) or proved a move of it to win (``winning``); a lookup,
+    so a game's later moves are answered even when the proof itself would not be in time."""
+    def proved(memo: dict, mover: int) -> bool:
+        chips = dict(zip(PLAYERS, bitboards(board)))
+        return any(memo.get(_key(chips, mover, free)) for free in range(FREE_MOVES + 1))
+
+    if proved(losing, to_move):
+        return Solved(-1, board.legal_moves()[0])
+    for column in board.legal_moves():
+        board.drop(column, to_move)
+        won = rules.outcome_after_move(board) is None and proved(winning, other(to_move))
+        board.undo()
+        if won:
+            return Solved(1, column)
+    return None
+
+
 def _parity(rules: RuleSet, play: _Play, loser: int, to_move: int, memo: dict, deadline: float,
             free: int) -> bool:
-    key = (play.chips[YELLOW], play.chips[RED], to_move, free)
+    key = _key(play.chips, to_move, free)
     known = memo.get(key)
     if known is not None:
         return known
@@ -259,11 +294,12 @@ def _parity_after(rules: RuleSet, play: _Play, column: int, mover: int, loser: i
 
 
 def solve(rules: RuleSet, board: Board, to_move: int, plies: int = PLIES,
-          deadline: float | None = None, losses: bool = True) -> Solved | None:
+          deadline: float | None = None, losses: bool = True, memos: Memos | None = None) -> Solved | None:
     """The position's value for ``to_move`` where take-even proves it within ``plies`` moves: a
     loss (every column loses; the first is named), or a win with the column that reaches it;
     with a ``deadline``, then also where delayed take-even (:func:`parity_loss`) proves it in
-    time (``losses`` False: only its wins are looked for, as when refuting the move before)."""
+    time (``losses`` False: only its wins are looked for, as when refuting the move before);
+    ``memos`` keeps what delayed take-even proved for later calls (:data:`Memos`, :func:`bounded`)."""
     if not applies(rules):
         return None
     board = board.copy()
@@ -274,8 +310,11 @@ def solve(rules: RuleSet, board: Board, to_move: int, plies: int = PLIES,
             return Solved(1, column)
     if deadline is None:
         return None
-    losing: dict = {}
-    winning: dict = {}
+    memos = {} if memos is None else bounded(memos)
+    losing, winning = memos.setdefault(to_move, {}), memos.setdefault(other(to_move), {})
+    known = _remembered(rules, board, to_move, losing, winning)
+    if known is not None:
+        return known
     for free in range(FREE_MOVES + 1):  # the cheap proof first; what it proved serves the next
         lost = parity_loss(rules, board, to_move, to_move, deadline, losing, free) if losses else False
         if lost is None:
@@ -299,7 +338,8 @@ def solve(rules: RuleSet, board: Board, to_move: int, plies: int = PLIES,
     return None
 
 
-def refutes(rules: RuleSet, board: Board, player: int, column: int, until: float) -> bool:
+def refutes(rules: RuleSet, board: Board, player: int, column: int, until: float,
+            memos: Memos | None = None) -> bool:
     """Whether delayed take-even proves, by ``until``, that the opponent wins once ``player``
     has played ``column`` (the strong levels' check before they play a move). In "own, other,
     other, own in a row" it refutes in half a second moves of the opening that the search,
@@ -308,5 +348,5 @@ def refutes(rules: RuleSet, board: Board, player: int, column: int, until: float
     after.drop(column, player)
     if rules.outcome_after_move(after) is not None:
         return False
-    proved = solve(rules, after, other(player), deadline=until, losses=False)
+    proved = solve(rules, after, other(player), deadline=until, losses=False, memos=memos)
     return proved is not None and proved.value == 1

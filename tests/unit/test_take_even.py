@@ -154,6 +154,23 @@ def test_delayed_take_even_proves_misere_after_two_chips_in_two_columns() -> Non
     assert take_even.solve(misere, later, YELLOW, deadline=soon).value == -1
 
 
+def test_what_delayed_take_even_proved_serves_a_later_call() -> None:
+    """With the memos of an earlier proof, the same position is answered again with no time
+    left (out of time without them), and so is the position one move on."""
+    misere = variant("misere")
+    opened = Board.from_moves([3, 5])
+    memos: take_even.Memos = {}
+    assert take_even.solve(misere, opened, YELLOW, deadline=time.perf_counter() + 30, memos=memos).value == -1
+    assert memos[YELLOW]
+    past = time.perf_counter() - 1
+    assert take_even.solve(misere, opened, YELLOW, deadline=past) is None
+    assert take_even.solve(misere, opened, YELLOW, deadline=past, memos=memos).value == -1
+    after = Board.from_moves([3, 5, 0])
+    assert take_even.solve(misere, after, RED, deadline=past) is None
+    won = take_even.solve(misere, after, RED, deadline=past, memos=memos)
+    assert won is not None and won.value == 1
+
+
 def test_a_side_that_cannot_lose_is_never_searched_for_a_loss() -> None:
     """Under a diagonal of three for yellow alone red cannot win, so delayed take-even answers
     at once that yellow is not lost, even with no time left, and proves red's losses as before."""
