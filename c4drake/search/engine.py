@@ -14,7 +14,7 @@ import functools
 import random
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -23,18 +23,19 @@ from c4drake.game.board import Board
 from c4drake.game.match import Chooser
 from c4drake.game.rules import RuleSet
 from c4drake.search import explain, lost, take_even
+from c4drake.search.analysis import Analysis, analyze
 from c4drake.search.book import OpeningBook, default_book
 from c4drake.search.classic import ClassicProver, book_move, is_classic, shared_solver
 from c4drake.search.levels import (
     FIXED_DEPTH,
     LOST_COUNT_SHARE,
-    LOST_PROOF_SHARE,
     PAPER_WEIGHTS,
     REDEEPEN_SHARE,
     SCAN_SHARE,
     SOLVE_EMPTY,
     STRONG,
     TAKE_EVEN_CHECK_SHARE,
+    TAKE_EVEN_MOVE_SHARE,
     TAKE_EVEN_SHARE,
     THREAT_SHARE,
     WEIGHTS,
@@ -77,25 +78,6 @@ class Choice:
         return "no loss" if self.safe else None
 
 
-@dataclass
-class Analysis:
-    """Result of :meth:`Engine.solve`; ``to_dict`` is the `analyze --json` output. ``exact``:
-    the value is proved; then ``plies`` (when the search found them too) are the moves to the
-    end with best play and ``best_moves`` every best move, else ``best_moves`` is one move
-    that keeps the value. Not exact: ``best_moves`` is a heuristic search's one move."""
-
-    value: int | None
-    plies: int | None
-    exact: bool
-    best_moves: list[int]
-    depth: int
-    nodes: int
-    seconds: float
-
-    def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
-
-
 class Engine:
     """One rule set, compiled once, played at any level and solved on request."""
 
@@ -112,18 +94,19 @@ class Engine:
         # the classic game at level perfect: the first moves from a solved book, the
         # win/draw/loss solve by the classic solver (3-7x faster than the general kernel)
         classic = is_classic(rules)
-        # delayed take-even checks the strong levels' moves (not in the classic game: it has its solver);
-        # in ways to lose of its kind it is asked about the position first (LOST_PROOF_SHARE)
-        self.take_even_checks = not classic and take_even.applies(rules)
-        self.take_even_proves = take_even.kind(rules) == take_even.LOSSES
+        # delayed take-even proves the strong levels' positions and checks their moves (not in the
+        # classic game: it has its solver); what it proved is kept for the game's later moves
+        self.take_even = not classic and take_even.applies(rules)
+        self.take_even_memos: take_even.Memos = {}
         self.book: OpeningBook | None = default_book() if classic else None
         self.classic: ClassicProver | None = (ClassicProver(shared_solver(), self.search)
                                               if classic and not self.compiled.pure else None)
         self.search.warm_up()
 
     def clear(self) -> None:
-        """Forget the transposition tables (benches use it for cold timings)."""
+        """Forget the transposition tables and take-even's proofs (benches use it for cold timings)."""
         self.search.clear()
+        self.take_even_memos.clear()
         if self.classic is not None:
             self.classic.clear()
 
@@ -139,9 +122,11 @@ class Engine:
             plan = FIXED_DEPTH[level]
             choice = self._fixed_depth(pos, plan, rng if seeded or not plan.paper else None, t0)
         else:
-            refutes = functools.partial(take_even.refutes, self.rules, board, player) if self.take_even_checks else None
-            proved = take_even.solve(self.rules, board, player,
-                                     deadline=t0 + LOST_PROOF_SHARE * time_limit if self.take_even_proves else None)
+            memos = self.take_even_memos
+            refutes = functools.partial(take_even.refutes, self.rules, board, player, memos=memos) \
+                if self.take_even else None
+            proved = take_even.solve(self.rules, board, player, memos=memos,
+                                     deadline=t0 + TAKE_EVEN_MOVE_SHARE * time_limit if self.take_even else None)
             choice = self._strong(pos, STRONG[level], rng if seeded else None, t0, proved, refutes)
         choice.reason = self.reason(board, player, choice.column)
         return choice
@@ -329,7 +314,8 @@ class Engine:
                 return entry
         if self.classic is not None:
             return self.classic.solve_wdl(pos)
-        by_take_even = take_even.solve(self.rules, board, player, deadline=t0 + TAKE_EVEN_SHARE * time_limit)
+        by_take_even = take_even.solve(self.rules, board, player, deadline=t0 + TAKE_EVEN_SHARE * time_limit,
+                                       memos=self.take_even_memos)
         if by_take_even is not None:
             return by_take_even
         s.resume(time.perf_counter() + THREAT_SHARE * time_limit)
@@ -341,41 +327,8 @@ class Engine:
 
     # -- analysis -------------------------------------------------------------
     def solve(self, board: Board, player: int, time_limit: float = 10.0) -> Analysis:
-        """Exact value, plies and every best move if the end is reached in time;
-        otherwise the deepest heuristic search's best move (``exact`` False)."""
-        s = self.search
-        pos = s.position(board, player)
-        t0 = s.start(time_limit)
-        s.resume(t0 + 0.7 * time_limit)
-        score = s.solve_exact(pos)
-        best = s.exact_best_moves(pos, score) if score is not None else None
-        if score is not None and best is not None:
-            ending = s.ending(score, pos.chips)
-            return Analysis(ending.value, ending.plies, True, sorted(best), s.cells - pos.chips, s.nodes,
-                            round(time.perf_counter() - t0, 4))
-        # the plies are out of reach; the value alone may not be: take-even's proof, a forced
-        # win by threats beyond any full-width search, or the win/draw/loss solve (the table
-        # keeps what the bisection found)
-        proved = take_even.solve(self.rules, board, player, deadline=t0 + 0.8 * time_limit)
-        if proved is not None:
-            return Analysis(proved.value, None, True, [proved.column], s.cells - pos.chips, s.nodes,
-                            round(time.perf_counter() - t0, 4))
-        s.resume(t0 + 0.85 * time_limit)
-        column = s.threat_win(pos)
-        if column is not None:
-            return Analysis(1, None, True, [column], s.cells - pos.chips, s.nodes, round(time.perf_counter() - t0, 4))
-        s.resume(t0 + 0.95 * time_limit)
-        wdl = s.solve_wdl(pos)
-        if wdl is not None:
-            return Analysis(wdl.value, None, True, [wdl.column], s.cells - pos.chips, s.nodes,
-                            round(time.perf_counter() - t0, 4))
-        nodes = s.nodes
-        # nothing proved; the rest of the limit names a move by heuristic search
-        s.resume(s.deadline)
-        found = s.deepen(pos, s.cells)
-        ending = s.ending(found.score, pos.chips) if found.exact else None
-        return Analysis(ending.value if ending else None, ending.plies if ending else None, found.exact,
-                        [found.column], found.depth, nodes + s.nodes, round(time.perf_counter() - t0, 4))
+        """What ``analyze`` says of the position (:func:`c4drake.search.analysis.analyze`)."""
+        return analyze(self.search, self.rules, self.take_even_memos, board, player, time_limit)
 
     def deepening_move(self, board: Board, player: int, depth: int) -> int:
         """The move of an iterative deepening to ``depth`` from an empty table: the

@@ -38,13 +38,18 @@ engine (:mod:`c4drake.search.engine`) carries out:
   loses (in rules of take-even's kind outside the classic game, delayed
   take-even is asked first, on ``TAKE_EVEN_CHECK_SHARE`` of that time); a
   refuted move is dropped and the search repeats over the others.
-  In rules of ways to lose of take-even's kind (misère) delayed take-even
-  first gets ``LOST_PROOF_SHARE`` of the limit to prove the position itself
-  won or lost: checking the moves one by one in a lost position refutes the
-  deepening's best moves and then plays whichever move's check ran out of
-  time, often one the heuristic ranked far lower, where a position proved
-  lost is played for the opponent's mistakes as above (misère, level 5
-  against `paper`, 100 games at 2 s: W 69 L 30 -> W 80 L 20, every loss forced).
+  In rules of take-even's kind outside the classic game delayed take-even
+  first gets ``TAKE_EVEN_MOVE_SHARE`` of the limit to prove the position itself
+  won or lost, with what it proved at the game's earlier moves kept
+  (:func:`c4drake.search.take_even.bounded`). Under ways to lose (misère)
+  checking the moves one by one in a lost position refuted the deepening's
+  best moves and then played whichever move's check ran out of time, often
+  one the heuristic ranked far lower, where a position proved lost is played
+  for the opponent's mistakes as above (level 5 against `paper`, 100 games at
+  2 s: W 69 L 30 -> W 80 L 20, every loss forced). Under ways to win it proves
+  the second player's wins that the search cannot see: on "own, other, other,
+  own in a row" red's only winning move after "4613060" in a twentieth of a
+  second, where `perfect` had played a losing one.
   Level 5 does the same without the book and the classic solver.
 
 Every choice says what was proved about it (``Choice.proof``: a win, a
@@ -111,7 +116,7 @@ FIXED_DEPTH: dict[Level, FixedDepth] = {
 STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7, classic=False), "perfect": Strong(0.5, 0.4, classic=True)}
 SOLVE_EMPTY = 34  # the root solve is tried with at most this many empty cells: with more it rarely finishes
 TAKE_EVEN_CHECK_SHARE = 0.5  # of what is left for the check that a move loses, for delayed take-even first
-LOST_PROOF_SHARE = 0.3  # of the limit, for delayed take-even's proof of the position, where the rules are ways to lose
+TAKE_EVEN_MOVE_SHARE = 0.3  # of a move's limit, for delayed take-even's proof of the position
 TAKE_EVEN_SHARE = 0.8  # of a proof's limit (Engine.prove), for delayed take-even (take_even.parity_loss)
 THREAT_SHARE = 0.1  # of the limit, for the search for a forced win by threats (kernel.threat_win)
 SCAN_SHARE = 0.2  # of the limit, for proving each move a win in turn before the root solve (Searcher.win_scan)

@@ -3,8 +3,8 @@
 A proven value with a column that keeps it comes from three places (the
 engine's win/draw/loss solve, the classic solver and the opening book), and
 an iterative deepening's finding goes from the search to the levels that
-play it; each is one small record here. The engine's public answers,
-``Choice`` and ``Analysis``, are in :mod:`c4drake.search.engine`.
+play it; each is one small record here. The engine's public answers are
+``Choice`` in :mod:`c4drake.search.engine` and ``Analysis`` in :mod:`c4drake.search.analysis`.
 """
 from __future__ import annotations
 

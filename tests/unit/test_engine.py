@@ -153,6 +153,19 @@ def test_perfect_does_not_play_an_opening_move_that_delayed_take_even_refutes():
     assert Engine(rules).choose(board, YELLOW, level="perfect", time_limit=4.0).column not in refuted
 
 
+def test_strong_levels_play_the_win_delayed_take_even_proves_for_the_position():
+    """From a lost match on "own, other, other, own in a row": after "4613060" red's 3 wins
+    (delayed take-even proves it in a twentieth of a second) and perfect played 6, which
+    loses; the search alone finds no proof at 2 s. Asked about the position first, the strong
+    levels play the win and say so."""
+    rules = RuleSet([Condition("yrry", ((0, 0, "own"), (0, 1, "other"), (0, 2, "other"), (0, 3, "own")))])
+    board = Board.from_moves("4613060")
+    assert take_even.solve(rules, board, RED) is None  # plain take-even proves nothing here
+    for level in (5, "perfect"):
+        choice = Engine(rules).choose(board, RED, level=level, time_limit=1.0)
+        assert (choice.column, choice.proof) == (3, "win"), (level, choice)
+
+
 def test_low_levels_vary_strong_levels_are_repeatable(engine):
     empty = Board()
     gentle = {engine.choose(empty, YELLOW, level=1, rng=random.Random(s)).column for s in range(20)}
