@@ -106,13 +106,18 @@ def _empty_cells(heights: list[int], rows: int) -> tuple[int, int]:
     return empty, empty & even
 
 
+def _chips(board: Board) -> dict[int, int]:
+    """Each player's chip bits, by player."""
+    return dict(zip(PLAYERS, bitboards(board)))
+
+
 def loses_to_take_even(rules: RuleSet, board: Board, to_move: int) -> bool | None:
     """True when ``to_move`` loses against take-even from ``board`` (see the module docstring);
     False when this strategy proves nothing here; None when the rules are not of its kind or a
     column holds an odd number of chips."""
     if not applies(rules) or any(h % 2 for h in board.heights):
         return None
-    return _loses(rules, dict(zip(PLAYERS, bitboards(board))), board.heights, to_move)
+    return _loses(rules, _chips(board), board.heights, to_move)
 
 
 def _loses(rules: RuleSet, chips: dict[int, int], heights: list[int], x: int) -> bool:
@@ -164,7 +169,7 @@ def proves_loss(rules: RuleSet, board: Board, loser: int, to_move: int, plies: i
     of reaching a position where it loses to take-even: each of its moves, and some move of the
     other side, keep the proof (for rules of take-even's kind: see :func:`applies`)."""
     if to_move == loser and not any(h % 2 for h in board.heights) and \
-            _loses(rules, dict(zip(PLAYERS, bitboards(board))), board.heights, loser):
+            _loses(rules, _chips(board), board.heights, loser):
         return True
     moves = board.legal_moves()
     if plies == 0 or not moves:
@@ -208,7 +213,7 @@ class _Play:
 
     def __init__(self, board: Board) -> None:
         self.rows, self.cells = board.rows, board.rows * board.columns
-        self.chips = dict(zip(PLAYERS, bitboards(board)))
+        self.chips = _chips(board)
         self.heights = list(board.heights)
         self.count = sum(board.heights)
         self.moves = [board.history[-1][1]] if board.history else []
@@ -239,7 +244,7 @@ def _remembered(rules: RuleSet, board: Board, to_move: int, losing: dict, winnin
     lost, with any number of free moves) or proved a move of it to win (``winning``); a lookup,
     so a game's later moves are answered even when the proof itself would not be in time."""
     def proved(memo: dict, mover: int) -> bool:
-        chips = dict(zip(PLAYERS, bitboards(board)))
+        chips = _chips(board)
         return any(memo.get(_key(chips, mover, free)) for free in range(FREE_MOVES + 1))
 
     if proved(losing, to_move):
