@@ -39,7 +39,7 @@ SCALE, EXACT_DEPTH, CHECK_EVERY, Tables = _base.SCALE, _base.EXACT_DEPTH, _base.
 wins_own, wins_other, move_outcome, threats = _base.wins_own, _base.wins_other, _base.move_outcome, _base.threats
 loses_own, loses_other = _base.loses_own, _base.loses_other
 one_away, one_away_through, safe_moves = _base.one_away, _base.one_away_through, _base.safe_moves
-take_even_bound = _base.take_even_bound
+take_even_bound, slot_index = _base.take_even_bound, _base.slot_index
 evaluate = _eval.evaluate
 G_ROWS, G_COLS, G_BITS, G_CELLS, G_OTHER = _base.G_ROWS, _base.G_COLS, _base.G_BITS, _base.G_CELLS, _base.G_OTHER
 G_BOTTOM, G_LOSS, G_OWN_ONLY, G_TAKE_EVEN = _base.G_BOTTOM, _base.G_LOSS, _base.G_OWN_ONLY, _base.G_TAKE_EVEN
@@ -54,12 +54,6 @@ NO_BOUND = 1 << 30  # beyond every score
 MAX_ANSWERS = 2  # threat_win: the answers a forcing move may leave the opponent
 STRIDE = 4  # words of the move buffer per move: column, order score, and the mover's new
 #   winning and losing cells through the move (own-only rules)
-
-
-@jit
-def tt_index(key, size_mask):
-    h = key ^ (key >> 17) ^ (key >> 31) ^ (key >> 43)
-    return h & size_mask
 
 
 @jit
@@ -194,7 +188,7 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
     idx = 0
     if use_tt:
         key = ((mine + occ + T.geo[G_BOTTOM]) << 1) | p
-        idx = 3 * tt_index(key, len(tt.slots) // 3 - 1)
+        idx = 3 * slot_index(key, len(tt.slots) // 3 - 1)
         if tt.slots[idx] == key:
             packed = tt.slots[idx + 1]
             tt_move = ((packed >> 2) & 255) - 1

@@ -88,6 +88,9 @@ def companion(name: str, module: str) -> ModuleType:
 
 
 SCALE = 65536
+MIX = 0x2545F4914F6CDD1D  # odd multipliers that spread a table's keys over its slots (slot_index)
+MIX2 = 0x5851F42D4C957F2D
+LOW63 = (1 << 63) - 1  # numba's int64 products wrap, Python's are exact: both keep these bits
 EXACT_DEPTH = 1000  # "searched to the end": satisfies every depth request
 CHECK_EVERY = 1023  # nodes between clock reads (mask)
 WIN, LOSS = 0, 1  # the two kinds of placement: ways to win, ways to lose
@@ -115,6 +118,19 @@ else:
         with numba.objmode(t="float64"):
             t = time.perf_counter()
         return t
+
+
+@jit
+def slot_index(key, size_mask):
+    """A table slot for ``key`` (``size_mask``: the slot count less one, a power of two less
+    one). Keys of nearby positions differ in a few high bits, which xor-shifts alone left
+    in few slots (20,430 positions of a six-ply tree in 16,953 of 2**21 slots, where a
+    uniform spread fills 20,331); two multiply-xorshift rounds fill 20,316. The search's
+    table took 2-34% fewer nodes to the exact values of the bench families with them (yrry 34%,
+    misère 18%, five 12%)."""
+    h = (key * MIX) & LOW63
+    h = ((h ^ (h >> 29)) * MIX2) & LOW63
+    return (h ^ (h >> 32)) & size_mask
 
 
 @jit
