@@ -12,8 +12,7 @@ from dataclasses import asdict, dataclass
 from typing import Any
 
 from c4drake.game.board import Board
-from c4drake.game.rules import RuleSet
-from c4drake.search import take_even
+from c4drake.search.delayed import DelayedTakeEven
 from c4drake.search.searcher import Searcher
 
 
@@ -36,11 +35,12 @@ class Analysis:
         return asdict(self)
 
 
-def analyze(s: Searcher, rules: RuleSet, memos: take_even.Memos, board: Board, player: int,
+def analyze(s: Searcher, delayed: DelayedTakeEven | None, board: Board, player: int,
             time_limit: float = 10.0) -> Analysis:
     """Exact value, plies and every best move if the end is reached in time; otherwise the
     value alone where a proof reaches it, else the deepest heuristic search's best move
-    (``exact`` False). ``s`` is the engine's search, ``memos`` its take-even proofs."""
+    (``exact`` False). ``s`` is the engine's search, ``delayed`` its delayed take-even, where
+    the rules are of take-even's kind."""
     pos = s.position(board, player)
     t0 = s.start(time_limit)
 
@@ -57,7 +57,7 @@ def analyze(s: Searcher, rules: RuleSet, memos: take_even.Memos, board: Board, p
     # the plies are out of reach; the value alone may not be: take-even's proof, a forced
     # win by threats beyond any full-width search, or the win/draw/loss solve (the table
     # keeps what the bisection found)
-    by_take_even = take_even.solve(rules, board, player, deadline=t0 + 0.8 * time_limit, memos=memos)
+    by_take_even = delayed.solve(board, player, t0 + 0.8 * time_limit) if delayed is not None else None
     if by_take_even is not None:
         return proved(by_take_even.value, [by_take_even.column])
     s.resume(t0 + 0.85 * time_limit)

@@ -26,6 +26,7 @@ from c4drake.search import explain, lost, take_even
 from c4drake.search.analysis import Analysis, analyze
 from c4drake.search.book import OpeningBook, default_book
 from c4drake.search.classic import ClassicProver, book_move, is_classic, shared_solver
+from c4drake.search.delayed import DelayedTakeEven
 from c4drake.search.levels import (
     FIXED_DEPTH,
     LOST_COUNT_SHARE,
@@ -95,18 +96,22 @@ class Engine:
         # win/draw/loss solve by the classic solver (3-7x faster than the general kernel)
         classic = is_classic(rules)
         # delayed take-even proves the strong levels' positions and checks their moves (not in the
-        # classic game: it has its solver); what it proved is kept for the game's later moves
-        self.take_even = not classic and take_even.applies(rules)
-        self.take_even_memos: take_even.Memos = {}
+        # classic game: it has its solver; `analyze` asks it there too); what it proved is kept
+        # for the game's later moves
+        self.delayed = DelayedTakeEven(rules, self.compiled) if take_even.applies(rules) else None
+        self.take_even = not classic and self.delayed is not None
         self.book: OpeningBook | None = default_book() if classic else None
         self.classic: ClassicProver | None = (ClassicProver(shared_solver(), self.search)
                                               if classic and not self.compiled.pure else None)
         self.search.warm_up()
+        if self.delayed is not None:
+            self.delayed.warm_up()
 
     def clear(self) -> None:
         """Forget the transposition tables and take-even's proofs (benches use it for cold timings)."""
         self.search.clear()
-        self.take_even_memos.clear()
+        if self.delayed is not None:
+            self.delayed.clear()
         if self.classic is not None:
             self.classic.clear()
 
@@ -122,11 +127,10 @@ class Engine:
             plan = FIXED_DEPTH[level]
             choice = self._fixed_depth(pos, plan, rng if seeded or not plan.paper else None, t0)
         else:
-            memos = self.take_even_memos
-            refutes = functools.partial(take_even.refutes, self.rules, board, player, memos=memos) \
-                if self.take_even else None
-            proved = take_even.solve(self.rules, board, player, memos=memos,
-                                     deadline=t0 + TAKE_EVEN_MOVE_SHARE * time_limit if self.take_even else None)
+            delayed = self.delayed if self.take_even else None
+            refutes = functools.partial(delayed.refutes, board, player) if delayed is not None else None
+            proved = delayed.solve(board, player, t0 + TAKE_EVEN_MOVE_SHARE * time_limit) \
+                if delayed is not None else take_even.solve(self.rules, board, player)
             choice = self._strong(pos, STRONG[level], rng if seeded else None, t0, proved, refutes)
         choice.reason = self.reason(board, player, choice.column)
         return choice
@@ -301,7 +305,7 @@ class Engine:
         """The value of the position for ``player`` to move and a column that keeps it, by the
         strongest proof the engine has: the opening book and the classic solver in the classic
         game; in games of take-even's kind, the second player's take-even strategy, plain and
-        delayed (:mod:`c4drake.search.take_even`), on ``TAKE_EVEN_SHARE`` of the limit, which
+        delayed (:mod:`c4drake.search.take_even`, :mod:`c4drake.search.delayed`), on ``TAKE_EVEN_SHARE`` of the limit, which
         proves misère positions from the first moves;
         else a forced win by threats, then the win/draw/loss solve; None if none finished
         in ``time_limit`` (benches and `c4drake match` count forced losses by it)."""
@@ -314,8 +318,8 @@ class Engine:
                 return entry
         if self.classic is not None:
             return self.classic.solve_wdl(pos)
-        by_take_even = take_even.solve(self.rules, board, player, deadline=t0 + TAKE_EVEN_SHARE * time_limit,
-                                       memos=self.take_even_memos)
+        by_take_even = self.delayed.solve(board, player, t0 + TAKE_EVEN_SHARE * time_limit) \
+            if self.delayed is not None else None
         if by_take_even is not None:
             return by_take_even
         s.resume(time.perf_counter() + THREAT_SHARE * time_limit)
@@ -328,7 +332,7 @@ class Engine:
     # -- analysis -------------------------------------------------------------
     def solve(self, board: Board, player: int, time_limit: float = 10.0) -> Analysis:
         """What ``analyze`` says of the position (:func:`c4drake.search.analysis.analyze`)."""
-        return analyze(self.search, self.rules, self.take_even_memos, board, player, time_limit)
+        return analyze(self.search, self.delayed, board, player, time_limit)
 
     def deepening_move(self, board: Board, player: int, depth: int) -> int:
         """The move of an iterative deepening to ``depth`` from an empty table: the

@@ -41,7 +41,7 @@ engine (:mod:`c4drake.search.engine`) carries out:
   In rules of take-even's kind outside the classic game delayed take-even
   first gets ``TAKE_EVEN_MOVE_SHARE`` of the limit to prove the position itself
   won or lost, with what it proved at the game's earlier moves kept
-  (:func:`c4drake.search.take_even.bounded`). Under ways to lose (misère)
+  (:class:`c4drake.search.delayed.DelayedTakeEven`). Under ways to lose (misère)
   checking the moves one by one in a lost position refuted the deepening's
   best moves and then played whichever move's check ran out of time, often
   one the heuristic ranked far lower, where a position proved lost is played
@@ -117,7 +117,7 @@ STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7, classic=False), "perfect": St
 SOLVE_EMPTY = 34  # the root solve is tried with at most this many empty cells: with more it rarely finishes
 TAKE_EVEN_CHECK_SHARE = 0.5  # of what is left for the check that a move loses, for delayed take-even first
 TAKE_EVEN_MOVE_SHARE = 0.3  # of a move's limit, for delayed take-even's proof of the position
-TAKE_EVEN_SHARE = 0.8  # of a proof's limit (Engine.prove), for delayed take-even (take_even.parity_loss)
+TAKE_EVEN_SHARE = 0.8  # of a proof's limit (Engine.prove), for delayed take-even (delayed.DelayedTakeEven.solve)
 THREAT_SHARE = 0.1  # of the limit, for the search for a forced win by threats (kernel.threat_win)
 SCAN_SHARE = 0.2  # of the limit, for proving each move a win in turn before the root solve (Searcher.win_scan)
 REDEEPEN_SHARE = 0.4  # after a refuted move, the share of the time left for deepening over the moves left

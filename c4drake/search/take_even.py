@@ -33,26 +33,21 @@ colour, so the first player cannot win it.
 A check of bit masks, no search: it proves losses far beyond an exact solve
 (from the second move on in misère), and :func:`proves_loss` finds the
 take-even position a few plies away. Where the second player did not answer
-on top (two odd columns after the opening), :func:`parity_loss` searches
+on top (two odd columns after the opening), :mod:`c4drake.search.delayed` searches
 take-even delayed: the second player answers in an odd column only, until
 every column is even again. Rules of any other kind get None.
 """
 from __future__ import annotations
 
 import functools
-import time
 
-from c4drake.game.board import PLAYERS, RED, YELLOW, Board, other
+from c4drake.game.board import PLAYERS, Board, other
 from c4drake.game.rules import RuleSet, bit, bitboards
 from c4drake.search.results import Solved
 
-FREE_MOVES = 1  # moves of its choice delayed take-even's winner may make before it answers in odd columns
 PLIES = 2  # how far :func:`solve` looks for a take-even position: one move each, at most 49 checks
 
 
-# what delayed take-even proved, per loser: the same rules' later calls (a game's next moves) reuse it
-Memos = dict[int, dict]
-MEMO_CAP = 400_000  # positions kept in all, about 75 MB (:func:`bounded`)
 WINS, LOSSES = 1, 2  # the kinds of rules take-even reasons about (kernel tables' geo[take_even])
 
 
@@ -67,14 +62,6 @@ def kind(rules: RuleSet) -> int:
     if losses:
         return LOSSES if all(pl.other == 0 and pl.empty == 0 for pl in losses) else 0
     return WINS if all(pl.empty == 0 for pl in wins) else 0
-
-
-def bounded(memos: Memos) -> Memos:
-    """``memos``, emptied first once they hold over ``MEMO_CAP`` positions: an engine keeps them
-    from move to move and game to game, and a proof of a million positions must not stay."""
-    if sum(map(len, memos.values())) > MEMO_CAP:
-        memos.clear()
-    return memos
 
 
 def applies(rules: RuleSet) -> bool:
@@ -178,133 +165,10 @@ def proves_loss(rules: RuleSet, board: Board, loser: int, to_move: int, plies: i
     return all(after) if to_move == loser else any(after)
 
 
-class _OutOfTime(Exception):
-    """The deadline of :func:`parity_loss` came first."""
-
-
-def parity_loss(rules: RuleSet, board: Board, loser: int, to_move: int, deadline: float,
-                memo: dict | None = None, free: int = 0) -> bool | None:
-    """Whether ``loser`` is proved lost when the other side, after ``free`` moves of its
-    choice, only ever plays into a column of odd height: on top of the loser's move, or, where
-    that move made an odd column even, into another odd column, so that every column is even
-    again as often as it can be. Every position where all columns are even with the loser to
-    move is decided by take-even (:func:`loses_to_take_even`).
-
-    This is take-even delayed: after chips in two columns (the opening moves of a match in
-    misère) plain take-even never applies, but the second player can wait until the first
-    fills one of the two odd columns and then fill the other. The loser's moves are searched
-    in full, the winner's are at most the odd columns, so the tree stays small (in misère a
-    few thousand positions after the opening; with one free move, which proves every
-    two-chip opening there, up to about a million, 9 s). None when ``deadline`` (of ``time.perf_counter``) came first; ``memo`` keeps
-    what was proved for a later call with the same loser."""
-    if not applies(rules):
-        return None
-    if not can_lose(rules, loser):
-        return False
-    try:
-        return _parity(rules, _Play(board), loser, to_move, {} if memo is None else memo, deadline, free)
-    except _OutOfTime:
-        return None
-
-
-class _Play:
-    """A position as the delayed take-even search plays it: chip bits per player, heights, and
-    the columns played (the board's last move first, where it has one)."""
-
-    def __init__(self, board: Board) -> None:
-        self.rows, self.cells = board.rows, board.rows * board.columns
-        self.chips = _chips(board)
-        self.heights = list(board.heights)
-        self.count = sum(board.heights)
-        self.moves = [board.history[-1][1]] if board.history else []
-
-    def drop(self, column: int, player: int, rules: RuleSet) -> int | None:
-        """Play ``column``; the game's outcome after it (:meth:`RuleSet.outcome_of`)."""
-        b = bit(self.heights[column], column, self.rows)
-        self.chips[player] |= 1 << b
-        self.heights[column] += 1
-        self.count += 1
-        self.moves.append(column)
-        return rules.outcome_of(self.chips[YELLOW], self.chips[RED], player, b, self.count >= self.cells)
-
-    def undo(self, player: int) -> None:
-        column = self.moves.pop()
-        self.heights[column] -= 1
-        self.count -= 1
-        self.chips[player] &= ~(1 << bit(self.heights[column], column, self.rows))
-
-
-def _key(chips: dict[int, int], to_move: int, free: int) -> tuple[int, int, int, int]:
-    """What :func:`_parity` remembers a position by (the loser is the memo's own)."""
-    return chips[YELLOW], chips[RED], to_move, free
-
-
-def _remembered(rules: RuleSet, board: Board, to_move: int, losing: dict, winning: dict) -> Solved | None:
-    """The value of ``board`` where earlier calls already proved it (``losing``: ``to_move``
-    lost, with any number of free moves) or proved a move of it to win (``winning``); a lookup,
-    so a game's later moves are answered even when the proof itself would not be in time."""
-    def proved(memo: dict, mover: int) -> bool:
-        chips = _chips(board)
-        return any(memo.get(_key(chips, mover, free)) for free in range(FREE_MOVES + 1))
-
-    if proved(losing, to_move):
-        return Solved(-1, board.legal_moves()[0])
-    for column in board.legal_moves():
-        board.drop(column, to_move)
-        won = rules.outcome_after_move(board) is None and proved(winning, other(to_move))
-        board.undo()
-        if won:
-            return Solved(1, column)
-    return None
-
-
-def _parity(rules: RuleSet, play: _Play, loser: int, to_move: int, memo: dict, deadline: float,
-            free: int) -> bool:
-    key = _key(play.chips, to_move, free)
-    known = memo.get(key)
-    if known is not None:
-        return known
-    if len(memo) % 256 == 0 and time.perf_counter() > deadline:
-        raise _OutOfTime
-    heights = play.heights
-    odd = [c for c, h in enumerate(heights) if h % 2]
-    if to_move == loser:
-        lost = not odd and _loses(rules, play.chips, heights, loser)
-        if lost or (not odd and not free):
-            result = lost  # take-even decides, unless a free move may still do better
-        else:
-            result = all(_parity_after(rules, play, c, to_move, loser, memo, deadline, free)
-                         for c in range(len(heights)) if heights[c] < play.rows)
-    else:
-        last = play.moves[-1] if play.moves else None
-        legal = [c for c in range(len(heights)) if heights[c] < play.rows] if free else odd
-        # on top of the loser's move first, then the other odd columns, then (if free) the rest
-        answers = sorted(legal, key=lambda c: (c not in odd, c != last))
-        # an answer that wins without the free moves is found at the cost of the smaller tree
-        result = (free > 0 and any(_parity_after(rules, play, c, to_move, loser, memo, deadline, 0) for c in odd)) \
-            or any(_parity_after(rules, play, c, to_move, loser, memo, deadline, free - (c not in odd))
-                   for c in answers)
-    memo[key] = result
-    return result
-
-
-def _parity_after(rules: RuleSet, play: _Play, column: int, mover: int, loser: int, memo: dict,
-                  deadline: float, free: int) -> bool:
-    outcome = play.drop(column, mover, rules)
-    try:
-        return outcome == other(loser) if outcome is not None else \
-            _parity(rules, play, loser, other(mover), memo, deadline, free)
-    finally:
-        play.undo(mover)
-
-
-def solve(rules: RuleSet, board: Board, to_move: int, plies: int = PLIES,
-          deadline: float | None = None, losses: bool = True, memos: Memos | None = None) -> Solved | None:
+def solve(rules: RuleSet, board: Board, to_move: int, plies: int = PLIES) -> Solved | None:
     """The position's value for ``to_move`` where take-even proves it within ``plies`` moves: a
-    loss (every column loses; the first is named), or a win with the column that reaches it;
-    with a ``deadline``, then also where delayed take-even (:func:`parity_loss`) proves it in
-    time (``losses`` False: only its wins are looked for, as when refuting the move before);
-    ``memos`` keeps what delayed take-even proved for later calls (:data:`Memos`, :func:`bounded`)."""
+    loss (every column loses; the first is named), or a win with the column that reaches it
+    (delayed take-even, :class:`c4drake.search.delayed.DelayedTakeEven`, proves more)."""
     if not applies(rules):
         return None
     board = board.copy()
@@ -313,45 +177,4 @@ def solve(rules: RuleSet, board: Board, to_move: int, plies: int = PLIES,
     for column in board.legal_moves():
         if _lost_after(rules, board, column, to_move, other(to_move), plies - 1):
             return Solved(1, column)
-    if deadline is None:
-        return None
-    memos = {} if memos is None else bounded(memos)
-    losing, winning = memos.setdefault(to_move, {}), memos.setdefault(other(to_move), {})
-    known = _remembered(rules, board, to_move, losing, winning)
-    if known is not None:
-        return known
-    for free in range(FREE_MOVES + 1):  # the cheap proof first; what it proved serves the next
-        lost = parity_loss(rules, board, to_move, to_move, deadline, losing, free) if losses else False
-        if lost is None:
-            return None
-        if lost:
-            return Solved(-1, board.legal_moves()[0])
-        # a move into an even column spends a free move; the moves with the fewest left go first
-        tries = sorted((free - (board.heights[c] % 2 == 0), c) for c in board.legal_moves())
-        for left, column in tries:
-            if left < 0:  # out of free moves
-                continue
-            board.drop(column, to_move)
-            outcome = rules.outcome_after_move(board)
-            won = outcome == to_move if outcome is not None else \
-                parity_loss(rules, board, other(to_move), other(to_move), deadline, winning, left)
-            board.undo()
-            if won is None:
-                return None
-            if won:
-                return Solved(1, column)
     return None
-
-
-def refutes(rules: RuleSet, board: Board, player: int, column: int, until: float,
-            memos: Memos | None = None) -> bool:
-    """Whether delayed take-even proves, by ``until``, that the opponent wins once ``player``
-    has played ``column`` (the strong levels' check before they play a move). In "own, other,
-    other, own in a row" it refutes in half a second moves of the opening that the search,
-    which has to reach take-even's positions first, cannot refute in five."""
-    after = board.copy()
-    after.drop(column, player)
-    if rules.outcome_after_move(after) is not None:
-        return False
-    proved = solve(rules, after, other(player), deadline=until, losses=False, memos=memos)
-    return proved is not None and proved.value == 1

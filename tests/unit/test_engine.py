@@ -147,8 +147,8 @@ def test_perfect_does_not_play_an_opening_move_that_delayed_take_even_refutes():
     columns) and the search cannot in five."""
     rules = RuleSet([Condition("yrry", ((0, 0, "own"), (0, 1, "other"), (0, 2, "other"), (0, 3, "own")))])
     board = Board.from_moves("04")
-    refuted = {c for c in board.legal_moves()
-               if take_even.refutes(rules, board, YELLOW, c, time.perf_counter() + 10)}
+    search = Engine(rules).delayed
+    refuted = {c for c in board.legal_moves() if search.refutes(board, YELLOW, c, time.perf_counter() + 10)}
     assert 5 in refuted and len(refuted) < 7, refuted
     assert Engine(rules).choose(board, YELLOW, level="perfect", time_limit=4.0).column not in refuted
 

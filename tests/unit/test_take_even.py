@@ -8,8 +8,16 @@ import time
 from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.search import take_even
+from c4drake.search.delayed import DelayedTakeEven
 from c4drake.search.engine import Engine
 from c4drake.search.reference import reference_solve, variant
+
+
+def delayed(rules: RuleSet, pure: bool = False) -> DelayedTakeEven:
+    """A fresh delayed take-even search for ``rules`` (nothing proved yet)."""
+    searcher = Engine(rules, pure=pure).delayed
+    assert searcher is not None
+    return searcher
 
 
 def take_even_games(rules: RuleSet, count: int, empty_at_most: int, seed: int) -> list[tuple[Board, int]]:
@@ -120,10 +128,11 @@ def test_delayed_take_even_proves_what_minimax_gives() -> None:
     for name, rows, columns, empty, count in (("misere", 4, 5, 13, 80), ("misere", 6, 5, 12, 20),
                                               ("between", 4, 5, 13, 60)):
         rules = variant(name, rows, columns)
+        search = delayed(rules)
         for board, player in take_even_games(rules, count, empty, seed=rows + columns + len(name)):
             if take_even.solve(rules, board, player) is not None:
                 continue
-            solved = take_even.solve(rules, board, player, deadline=time.perf_counter() + 10)
+            solved = search.solve(board, player, time.perf_counter() + 10)
             if solved is None:
                 continue
             fired += 1
@@ -135,23 +144,50 @@ def test_delayed_take_even_proves_what_minimax_gives() -> None:
     assert fired >= 10, fired
 
 
+def test_a_move_delayed_take_even_refutes_loses() -> None:
+    """The check of a move lets the reply be any column with the free move still to come:
+    every move it refutes is lost by minimax, and it refutes more than the same proof of the
+    position after the move, where a reply into an even column spends the free move."""
+    refuted = beyond = 0
+    for name, rows, columns, empty, count in (("misere", 4, 5, 13, 40), ("between", 4, 5, 13, 40)):
+        rules = variant(name, rows, columns)
+        search = delayed(rules)
+        for board, player in take_even_games(rules, count, empty, seed=rows * columns + len(name)):
+            for column in board.legal_moves():
+                if not search.refutes(board, player, column, time.perf_counter() + 10):
+                    continue
+                refuted += 1
+                after = board.copy()
+                after.drop(column, player)
+                assert reference_solve(rules, after, other(player))[0] == 1, (board.to_text(), column)
+                proved = delayed(rules).solve(after, other(player), time.perf_counter() + 10, losses=False)
+                beyond += proved is None
+    assert refuted >= 20 and beyond >= 1, (refuted, beyond)
+    yrry = RuleSet([Condition("yrry", ((0, 0, "own"), (0, 1, "other"), (0, 2, "other"), (0, 3, "own")))])
+    board = Board.from_moves("6306031641")  # from a lost match: yellow played 0
+    assert delayed(yrry).refutes(board, YELLOW, 0, time.perf_counter() + 30)
+    board.drop(0, YELLOW)
+    assert delayed(yrry).solve(board, RED, time.perf_counter() + 30) is None
+
+
 def test_delayed_take_even_proves_misere_after_two_chips_in_two_columns() -> None:
     misere = variant("misere")
     opened = Board.from_moves([3, 5])
     assert take_even.solve(misere, opened, YELLOW) is None  # no column pair to answer on top of
     soon = time.perf_counter() + 30
-    assert take_even.parity_loss(misere, opened, YELLOW, YELLOW, soon) is True
-    assert take_even.solve(misere, opened, YELLOW, deadline=soon).value == -1
+    assert delayed(misere).loss(opened, YELLOW, YELLOW, time.perf_counter() - 1) is None  # out of time
+    search = delayed(misere)
+    assert search.loss(opened, YELLOW, YELLOW, soon) is True
+    assert search.solve(opened, YELLOW, soon).value == -1
     after = Board.from_moves([3, 5, 0])
-    won = take_even.solve(misere, after, RED, deadline=soon)
+    won = search.solve(after, RED, soon)
     assert won.value == 1 and after.heights[won.column] % 2 == 1  # red's answer fills an odd column
-    assert take_even.parity_loss(misere, opened, YELLOW, YELLOW, time.perf_counter() - 1) is None  # out of time
     proved = Engine(misere).prove(opened, YELLOW, time_limit=30)
     assert proved is not None and proved.value == -1
     later = Board.from_moves([1, 6])  # red must first play one move of its own choice
-    assert take_even.parity_loss(misere, later, YELLOW, YELLOW, soon) is False
-    assert take_even.parity_loss(misere, later, YELLOW, YELLOW, soon, free=1) is True
-    assert take_even.solve(misere, later, YELLOW, deadline=soon).value == -1
+    assert search.loss(later, YELLOW, YELLOW, soon) is False
+    assert search.loss(later, YELLOW, YELLOW, soon, free=1) is True
+    assert delayed(misere).solve(later, YELLOW, soon).value == -1
 
 
 def test_what_delayed_take_even_proved_serves_a_later_call() -> None:
@@ -159,16 +195,18 @@ def test_what_delayed_take_even_proved_serves_a_later_call() -> None:
     left (out of time without them), and so is the position one move on."""
     misere = variant("misere")
     opened = Board.from_moves([3, 5])
-    memos: take_even.Memos = {}
-    assert take_even.solve(misere, opened, YELLOW, deadline=time.perf_counter() + 30, memos=memos).value == -1
-    assert memos[YELLOW]
+    search = delayed(misere)
+    assert search.solve(opened, YELLOW, time.perf_counter() + 30).value == -1
+    assert search.positions > 0
     past = time.perf_counter() - 1
-    assert take_even.solve(misere, opened, YELLOW, deadline=past) is None
-    assert take_even.solve(misere, opened, YELLOW, deadline=past, memos=memos).value == -1
+    assert delayed(misere).solve(opened, YELLOW, past) is None
+    assert search.solve(opened, YELLOW, past).value == -1
     after = Board.from_moves([3, 5, 0])
-    assert take_even.solve(misere, after, RED, deadline=past) is None
-    won = take_even.solve(misere, after, RED, deadline=past, memos=memos)
+    assert delayed(misere).solve(after, RED, past) is None
+    won = search.solve(after, RED, past)
     assert won is not None and won.value == 1
+    search.clear()
+    assert search.solve(opened, YELLOW, past) is None  # forgotten
 
 
 def test_a_side_that_cannot_lose_is_never_searched_for_a_loss() -> None:
@@ -177,7 +215,25 @@ def test_a_side_that_cannot_lose_is_never_searched_for_a_loss() -> None:
     diag3 = RuleSet([Condition("y-diag3", ((0, 0, "own"), (1, 1, "own"), (2, 2, "own")), "any", (YELLOW,))])
     board = Board.from_moves("011110")
     assert not take_even.can_lose(diag3, YELLOW) and take_even.can_lose(diag3, RED)
-    assert take_even.parity_loss(diag3, board, YELLOW, YELLOW, time.perf_counter() - 1) is False
-    assert take_even.parity_loss(diag3, board, RED, YELLOW, time.perf_counter() - 1) is None  # out of time
-    assert take_even.parity_loss(diag3, board, RED, YELLOW, time.perf_counter() + 30, free=2) is True
+    search = delayed(diag3)
+    assert search.loss(board, YELLOW, YELLOW, time.perf_counter() - 1) is False
+    assert search.loss(board, RED, YELLOW, time.perf_counter() - 1, free=2) is None  # out of time
+    assert search.loss(board, RED, YELLOW, time.perf_counter() + 30, free=2) is True
     assert all(take_even.can_lose(variant("misere"), player) for player in (YELLOW, RED))
+
+
+def test_the_compiled_search_proves_what_its_pure_python_copy_proves() -> None:
+    """The kernel's delayed take-even and the same file run as plain Python agree, position by
+    position, for either loser and with or without a free move."""
+    rules = variant("misere", 4, 5)
+    compiled, pure = delayed(rules), delayed(rules, pure=True)
+    compared = 0
+    for board, player in take_even_games(rules, 30, 12, seed=11):
+        for loser in (YELLOW, RED):
+            for free in (0, 1):
+                soon = time.perf_counter() + 10
+                fast, slow = compiled.loss(board, loser, player, soon, free), pure.loss(board, loser, player, soon, free)
+                if fast is not None and slow is not None:
+                    compared += 1
+                    assert fast == slow, (board.to_text(), loser, free)
+    assert compared >= 100, compared
