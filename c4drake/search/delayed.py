@@ -39,12 +39,14 @@ class DelayedTakeEven:
     the compiled search, and what it proved."""
 
     def __init__(self, rules: RuleSet, compiled: CompiledRules, memo_bits: int = MEMO_BITS) -> None:
+        if not take_even.applies(rules):
+            raise ValueError("delayed take-even needs rules of take-even's kind")
         self.rules = rules
-        self.applies = take_even.applies(rules)  # once: each check scans every placement
+        self.pure = compiled.pure
         self.tables = compiled.tables
         self.kernel = companion(compiled.kernel.__name__, "kernel_parity")
-        slots = 2 << (min(memo_bits, 16) if compiled.pure else memo_bits)
-        if compiled.pure:
+        slots = 2 << (min(memo_bits, 16) if self.pure else memo_bits)
+        if self.pure:
             self.memo: list[int] | np.ndarray = [0] * slots
             self.cnt: list[int] | np.ndarray = [0, 0]
             self.ctrl: list[float] | np.ndarray = [0.0]
@@ -55,7 +57,7 @@ class DelayedTakeEven:
 
     def warm_up(self) -> None:
         """Load (or compile) the search before any clock starts, once per process."""
-        if isinstance(self.memo, list) or _WARM:
+        if self.pure or _WARM:
             return
         board = Board(self.rules.rows, self.rules.columns)
         for loser in PLAYERS:  # one side at least can lose: the rules hold a way to win or to lose
@@ -71,7 +73,7 @@ class DelayedTakeEven:
 
     def clear(self) -> None:
         """Forget what was proved."""
-        if isinstance(self.memo, list):
+        if self.pure:
             self.memo[:] = [0] * len(self.memo)
         else:
             self.memo.fill(0)
@@ -85,12 +87,10 @@ class DelayedTakeEven:
         """Whether ``loser`` is proved lost when the other side, after ``free`` moves of its
         choice, only ever answers into a column of odd height (see the module docstring);
         None when ``deadline`` (of ``time.perf_counter``) came first."""
-        if not self.applies:
-            return None
         if not take_even.can_lose(self.rules, loser):
             return False
         lose, win, side = self._sides(board, loser)
-        heights = list(board.heights) if isinstance(self.memo, list) else np.array(board.heights, np.int64)
+        heights = list(board.heights) if self.pure else np.array(board.heights, np.int64)
         self.cnt[1] = 0
         self.ctrl[0] = deadline
         last = board.history[-1][1] if board.history else -1
@@ -125,7 +125,7 @@ class DelayedTakeEven:
         as when refuting the move before; ``free_first``: the winning move itself spends no
         free move, so that the reply to a move checked is any column, with ``FREE_MOVES`` after it)."""
         plain = take_even.solve(self.rules, board, to_move)
-        if plain is not None or not self.applies:
+        if plain is not None:
             return plain
         board = board.copy()
         known = self._remembered(board, to_move)

@@ -5,6 +5,8 @@ from __future__ import annotations
 import random
 import time
 
+import pytest
+
 from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.game.rules import Condition, RuleSet
 from c4drake.search import take_even
@@ -66,6 +68,10 @@ def test_the_empty_misere_board_is_lost_for_the_first_player_and_mixed_rules_are
     assert take_even.solve(misere, Board.from_moves([3]), RED).column == 3
     assert not take_even.applies(variant("mixed")) and not take_even.applies(variant("gap"))  # wins and losses; empty cells
     assert not take_even.applies(variant("misere", 5, 4))  # an odd number of rows: a column's last cell is unanswered
+    gap = Engine(variant("gap"))
+    assert gap.delayed is None
+    with pytest.raises(ValueError, match="take-even's kind"):
+        DelayedTakeEven(gap.rules, gap.compiled)
     assert take_even.applies(variant("standard")) and take_even.solve(variant("standard"), Board(), YELLOW) is None
     small = variant("misere", 4, 5)
     drawn = Board.from_moves([4, 3, 3, 3, 3, 4, 2, 2], 4, 5)  # every column even, and a draw
