@@ -23,18 +23,19 @@ LOST, NOT_LOST, OUT_OF_TIME, UNKNOWN = 1, 0, -1, -2
 
 
 @jit
-def _slot(T, memo, lose, win, flags):
-    """The position's key and its slot's index in ``memo`` (a power of two of slot pairs)."""
+def _slot(T, memo, lose, win, loser, loser_moves, free):
+    """The position's key, its slot's index in ``memo`` (a power of two of slot pairs), and
+    the flags stored beside the key: which side loses, whether it is to move, free moves left."""
+    flags = loser | (loser_moves << 1) | (free << 2)
     key = lose + (lose | win) + T.geo[G_BOTTOM]
-    return key, 2 * slot_index(key ^ (flags << 58), (len(memo) >> 1) - 1)
+    return key, 2 * slot_index(key ^ (flags << 58), (len(memo) >> 1) - 1), flags
 
 
 @jit
 def known(T, memo, lose, win, loser, loser_moves, free):
     """What the table holds of the position (chips ``lose`` of the loser, ``win`` of the
     other side): LOST, NOT_LOST, or UNKNOWN."""
-    flags = loser | (loser_moves << 1) | (free << 2)
-    key, i = _slot(T, memo, lose, win, flags)
+    key, i, flags = _slot(T, memo, lose, win, loser, loser_moves, free)
     if memo[i] == key and (memo[i + 1] >> 1) == (flags << 1) | 1:
         return memo[i + 1] & 1
     return UNKNOWN
@@ -42,8 +43,7 @@ def known(T, memo, lose, win, loser, loser_moves, free):
 
 @jit
 def _remember(T, memo, lose, win, loser, loser_moves, free, lost):
-    flags = loser | (loser_moves << 1) | (free << 2)
-    key, i = _slot(T, memo, lose, win, flags)
+    key, i, flags = _slot(T, memo, lose, win, loser, loser_moves, free)
     memo[i] = key
     memo[i + 1] = (flags << 2) | 2 | lost
     return lost
