@@ -31,7 +31,6 @@ from c4drake.perceive.render import LIGHTING, Renderer, add_noise, jitter_pose, 
 from c4drake.perceive.vision import read_board  # noqa: E402
 from c4drake.sim.scenario import load_scenario  # noqa: E402
 from c4drake.sim.station import build_station  # noqa: E402
-from planning.execute import without_rendering  # noqa: E402
 
 PICTURE_MS = 30.0        # goals (the speed issue)
 READ_MS = 10.0
@@ -171,7 +170,6 @@ def bench_sim(with_robot: bool) -> None:
     label = "with Baxter" if with_robot else "no robot"
     st = build_station(with_robot=with_robot)
     ctx = st.create_context()
-    without_rendering(st, ctx)
     sim = st.make_simulator(ctx)
     print(f"sim ({label}), 0 chips in play: {rate(sim_rate(sim))}")
     drops, drops_sim = Timer(), []

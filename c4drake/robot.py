@@ -33,7 +33,7 @@ from c4drake.perceive.render import board_picture, render_state
 from c4drake.perceive.vision import VisionResult, read_board
 from c4drake.sim.hand import Grasp
 from c4drake.sim.station import build_station
-from planning.execute import ArmDriver, Execution, without_rendering
+from planning.execute import ArmDriver, Execution
 from planning.ik import IkError
 from planning.model import SceneFrames
 from planning.planner import ColumnPlanner, PlanningError
@@ -85,9 +85,8 @@ class Robot:
         self.meshcat = Meshcat() if meshcat else None
         self.station = build_station(meshcat=self.meshcat, board_pose=board_pose, occluder=occluder)
         self.context = self.station.create_context()
-        without_rendering(self.station, self.context)
         # Pictures come from a second context of the same diagram, posed like the
-        # simulation's before each shot (the simulating context has no renderer).
+        # simulation's before each shot (`make_simulator` took the renderer out of this one).
         self._eyes = self.station.diagram.CreateDefaultContext()
         self.simulator = self.station.make_simulator(self.context)
         plant_context = self.station.plant_context(self.context)

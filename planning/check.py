@@ -16,7 +16,7 @@ from pydrake.math import RigidTransform
 
 from c4drake.perceive.localise import locate
 from c4drake.sim.station import build_station
-from planning.execute import ArmDriver, without_rendering
+from planning.execute import ArmDriver
 from planning.ik import IkError
 from planning.planner import ColumnPlanner, slot_line_distance
 from planning.scene_frames import board_body_pose, frames_from_plant
@@ -61,7 +61,7 @@ def check_trajectories(columns: list[int] | None = None, board_pose: RigidTransf
     X_WB_plant = board_body_pose(station.plant, plant_context)
     planner = ColumnPlanner(frames)
     if locate_board:
-        ArmDriver(station, station.make_simulator(context), planner.model).place(planner.home)
+        ArmDriver(station, station.make_simulator(context, pictures=True), planner.model).place(planner.home)
         fix = locate(station, context, X_WB_prior if X_WB_prior is not None else X_WB_plant)
         planner = ColumnPlanner(frames.with_board_pose(fix.X_WB, X_WB_plant))
     columns = list(range(frames.columns)) if columns is None else columns
@@ -94,7 +94,6 @@ def _check_column(station, planner: ColumnPlanner, column: int, X_W_true_slot: R
                            r["min_clearance_m"], nan, None, time.perf_counter() - t0,
                            "not executed: the plan fails its pre-run check")
     context = station.create_context()
-    without_rendering(station, context)
     simulator = station.make_simulator(context)
     driver = ArmDriver(station, simulator, planner.model)
     driver.place(planner.home)

@@ -21,19 +21,6 @@ CONTROL_DT = 0.005       # s between desired-state updates
 SETTLE_MAX_S = 1.5       # s allowed for a dropped chip to come to rest after the move
 
 
-def without_rendering(station, root_context) -> None:
-    """Drops the station's render engine from one simulation context.
-
-    With a renderer, SceneGraph pushes every visual geometry's pose to VTK at
-    every plant step (measured: 1.45-2.0 instead of 0.9-1.15 CPU seconds per
-    simulated second of an arm move). A context that only simulates never needs
-    it; pictures come from a second context (see `c4drake.robot.Robot`)."""
-    sg_context = station.scene_graph.GetMyMutableContextFromRoot(root_context)
-    for name in station.scenario.renderer_names():
-        if station.scene_graph.HasRenderer(sg_context, name):
-            station.scene_graph.RemoveRenderer(sg_context, name)
-
-
 @dataclass(frozen=True)
 class Execution:
     """What happened when a plan ran, measured in the station's plant."""

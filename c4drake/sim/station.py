@@ -59,11 +59,27 @@ class Station:
         if self.occluder is not None:
             self.place_occluder(root_context, None)
 
-    def make_simulator(self, context: Context | None = None) -> Simulator:
-        """A Simulator on an initialized context (see `create_context`)."""
-        simulator = Simulator(self.diagram, context or self.create_context())
+    def make_simulator(self, context: Context | None = None, *, pictures: bool = False) -> Simulator:
+        """A Simulator on an initialized context (see `create_context`).
+
+        Unless `pictures`, the context loses its render engines first: with one, SceneGraph
+        pushes every visual geometry's pose to VTK at every plant step (a person's drop: 0.2
+        instead of 0.9 s wall; an arm move: 0.9-1.15 instead of 1.45-2.0 CPU s per simulated
+        second). Pictures of a simulation come from a second context posed like it (as
+        `c4drake.robot.Robot` takes them), or from this one with `pictures=True`."""
+        context = context or self.create_context()
+        if not pictures:
+            self.drop_renderers(context)
+        simulator = Simulator(self.diagram, context)
         simulator.Initialize()
         return simulator
+
+    def drop_renderers(self, root_context: Context) -> None:
+        """Remove the scenario's render engines from one context (see `make_simulator`)."""
+        sg_context = self.scene_graph.GetMyMutableContextFromRoot(root_context)
+        for name in self.scenario.renderer_names():
+            if self.scene_graph.HasRenderer(sg_context, name):
+                self.scene_graph.RemoveRenderer(sg_context, name)
 
     def plant_context(self, root_context: Context) -> Context:
         return self.plant.GetMyMutableContextFromRoot(root_context)

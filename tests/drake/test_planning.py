@@ -173,7 +173,7 @@ def test_localisation_finds_a_moved_board():
         station = build_station(board_pose=X_true)
         context = station.create_context()
         planner = ColumnPlanner(frames_from_plant(station.plant, station.scene_graph, station.plant_context(context)))
-        ArmDriver(station, station.make_simulator(context), planner.model).place(planner.home)
+        ArmDriver(station, station.make_simulator(context, pictures=True), planner.model).place(planner.home)
         fix = locate(station, context, X_nominal)
         error = X_true.inverse() @ fix.X_WB
         assert np.linalg.norm(error.translation()) < 0.0015

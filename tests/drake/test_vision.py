@@ -169,7 +169,7 @@ def test_locate_board_finds_a_moved_board():
 
 def test_reads_a_live_simulation_through_the_robot_camera():
     st = build_station(with_robot=False)
-    sim = st.make_simulator()
+    sim = st.make_simulator(pictures=True)
     for c, colour in ((3, YELLOW), (3, RED), (0, YELLOW), (6, RED), (2, YELLOW)):
         st.chips.drop(sim, c, colour)
     result = read_board(render_state(st, sim.get_context(), "robot"))
