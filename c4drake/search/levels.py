@@ -12,8 +12,7 @@ engine (:mod:`c4drake.search.engine`) carries out:
 * ``1`` .. ``5`` -- gentle to strong: fixed depths 1, 2, 4 and 8, with random
   noise on the move values (and, at 1 and 2, an occasional random move) so a
   child is not beaten the same way twice; 5 is perfect's search with less of
-  the limit for the win/draw/loss solve (40% rather than 50%) and for the
-  check that its move does not lose (30% rather than 60% of the rest).
+  the limit for the win/draw/loss solve (40% rather than 50%).
 * ``"perfect"`` -- in the classic game's opening, the move of a solved book
   (:mod:`c4drake.search.book`: every position after two and three chips,
   then the book's own lines), because there one proof takes minutes; later
@@ -33,11 +32,14 @@ engine (:mod:`c4drake.search.engine`) carries out:
   the time left); of the moves that leave the largest share of replies that
   do not, the deepest iterative-deepening search in the rest of the limit
   picks the one that loses last. Where the solve does not finish (and from
-  the start with more than ``SOLVE_EMPTY`` empty cells) it deepens on 40% of
-  what is left, then spends the rest trying to prove that the move found
-  loses (in rules of take-even's kind outside the classic game, delayed
-  take-even is asked first, on ``TAKE_EVEN_CHECK_SHARE`` of that time); a
-  refuted move is dropped and the search repeats over the others.
+  the start with more than ``SOLVE_EMPTY`` empty cells) it deepens on 70% of
+  what is left (with 40%, house W 89 L 10 and five W 78 L 1 against `paper`,
+  100 games at 2 s; with 70%, W 92 L 8 and W 81 L 1, as level 5's W 92 L 8 and
+  W 82 L 2; 40% in the classic game, whose solver checks faster), then
+  spends the rest trying to prove that the move found loses (in rules of
+  take-even's kind outside the classic game, delayed take-even is asked
+  first, on ``TAKE_EVEN_CHECK_SHARE`` of that time); a refuted move is
+  dropped and the search repeats over the others.
   In rules of take-even's kind outside the classic game delayed take-even
   first gets ``TAKE_EVEN_MOVE_SHARE`` of the limit to prove the position itself
   won or lost, with what it proved at the game's earlier moves kept
@@ -108,12 +110,15 @@ class Strong:
     solve_share: float  # of the limit, for the root win/draw/loss solve
     deepen_share: float  # of what is left, for the deepening before the move it found is checked
     classic: bool  # in the classic game: the opening book's move, and the classic solver's proofs
+    # deepen_share where the classic solver checks the move: it refutes several times faster, and
+    # with 70% for the deepening `perfect` lost 1 classic game in 500 to `paper` (after "66")
+    classic_deepen_share: float | None = None
 
 
 FIXED_DEPTH: dict[Level, FixedDepth] = {
     "paper": FixedDepth(2, paper=True), 1: FixedDepth(1, 80.0, 0.30), 2: FixedDepth(2, 30.0, 0.10),
     3: FixedDepth(4, 4.0), 4: FixedDepth(8)}
-STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7, classic=False), "perfect": Strong(0.5, 0.4, classic=True)}
+STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7, classic=False), "perfect": Strong(0.5, 0.7, classic=True, classic_deepen_share=0.4)}
 SOLVE_EMPTY = 34  # the root solve is tried with at most this many empty cells: with more it rarely finishes
 TAKE_EVEN_CHECK_SHARE = 0.5  # of what is left for the check that a move loses, for delayed take-even first
 TAKE_EVEN_MOVE_SHARE = 0.3  # of a move's limit, for delayed take-even's proof of the position
