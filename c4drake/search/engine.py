@@ -191,8 +191,7 @@ class Engine:
             if entry is not None:
                 return _proven(empty, entry, 0, t0)
         prover = self.classic if plan.classic and self.classic is not None else s
-        deepen_share = plan.classic_deepen_share if prover is not s and plan.classic_deepen_share is not None \
-            else plan.deepen_share
+        deepen_share = plan.deepen_share if prover is s else plan.classic_deepen_share
         if prover is s:  # a forced win by threats is proved long before the solve could see it
             s.resume(t0 + THREAT_SHARE * (deadline - t0))
             column = s.threat_win(pos)

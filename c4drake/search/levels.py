@@ -109,16 +109,20 @@ class Strong:
 
     solve_share: float  # of the limit, for the root win/draw/loss solve
     deepen_share: float  # of what is left, for the deepening before the move it found is checked
-    classic: bool  # in the classic game: the opening book's move, and the classic solver's proofs
-    # deepen_share where the classic solver checks the move: it refutes several times faster, and
-    # with 70% for the deepening `perfect` lost 1 classic game in 500 to `paper` (after "66")
+    # deepen_share in the classic game, where the classic solver checks the move (several times
+    # faster: with 70% `perfect` lost 1 classic game in 500 to `paper`); None: no classic help
     classic_deepen_share: float | None = None
+
+    @property
+    def classic(self) -> bool:
+        """In the classic game: the opening book's move, and the classic solver's proofs."""
+        return self.classic_deepen_share is not None
 
 
 FIXED_DEPTH: dict[Level, FixedDepth] = {
     "paper": FixedDepth(2, paper=True), 1: FixedDepth(1, 80.0, 0.30), 2: FixedDepth(2, 30.0, 0.10),
     3: FixedDepth(4, 4.0), 4: FixedDepth(8)}
-STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7, classic=False), "perfect": Strong(0.5, 0.7, classic=True, classic_deepen_share=0.4)}
+STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7), "perfect": Strong(0.5, 0.7, classic_deepen_share=0.4)}
 SOLVE_EMPTY = 34  # the root solve is tried with at most this many empty cells: with more it rarely finishes
 TAKE_EVEN_CHECK_SHARE = 0.5  # of what is left for the check that a move loses, for delayed take-even first
 TAKE_EVEN_MOVE_SHARE = 0.3  # of a move's limit, for delayed take-even's proof of the position

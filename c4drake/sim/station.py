@@ -63,10 +63,9 @@ class Station:
         """A Simulator on an initialized context (see `create_context`).
 
         Unless `pictures`, the context loses its render engines first: with one, SceneGraph
-        pushes every visual geometry's pose to VTK at every plant step (a person's drop: 0.2
-        instead of 0.9 s wall; an arm move: 0.9-1.15 instead of 1.45-2.0 CPU s per simulated
-        second). Pictures of a simulation come from a second context posed like it (as
-        `c4drake.robot.Robot` takes them), or from this one with `pictures=True`."""
+        pushes every visual geometry's pose to VTK at every plant step (docs/drake.md, Speed,
+        has the figures). Pictures of a simulation come from a second context posed like it
+        (as `c4drake.robot.Robot` takes them), or from this one with `pictures=True`."""
         context = context or self.create_context()
         if not pictures:
             self.drop_renderers(context)
