@@ -48,7 +48,10 @@ G_BOTTOM, G_LOSS, G_OWN_ONLY, G_TAKE_EVEN = _base.G_BOTTOM, _base.G_LOSS, _base.
 # low = (lower bound + VAL_OFFSET) << 21 | depth << 10 | (move + 1) << 2 and high = the
 # upper bound. A bound the entry does not know is NO_BOUND away. Searches to the end
 # (from depth EXACT_DEPTH) keep every bound a position has been given; shallower ones the latest.
-TT = namedtuple("TT", "slots")
+# ``history`` holds, per side and cell, how much the search owes to moves there: depth squared
+# for each cut-off, which orders the moves that make as many threats (the history heuristic).
+TT = namedtuple("TT", "slots history")
+HISTORY_CAP = 1 << 30  # a cell's history stops growing here, far below the order score's threat field
 VAL_OFFSET = 1 << 31
 NO_BOUND = 1 << 30  # beyond every score
 MAX_ANSWERS = 2  # threat_win: the answers a forcing move may leave the opponent
@@ -231,9 +234,13 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
             return -SCALE * (cells - n - 1)
 
     # the table move first, on its own: it often cuts off before the others are
-    # ordered; then the rest by most new threats, centre first. buf holds STRIDE words
-    # per move (see STRIDE) per ply.
+    # ordered; then the rest by most new threats, then, short of the end, by history (to
+    # depth 14 on ten positions of each bench family from a cold table: 1.1 to 7 times fewer
+    # nodes; in searches to the end it cost up to twice the nodes), centre first. buf holds
+    # STRIDE words per move (see STRIDE) per ply.
     base = n * STRIDE * C
+    hist = p * T.geo[G_BITS]
+    by_history = depth <= cells
     m = 0
     # where take-even reasons and one column is odd, the move on top of it (take-even's
     # answer) goes first among the moves that make as many threats: 5-24% fewer nodes to
@@ -270,11 +277,13 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
                 through = one_away_through(T, p, nb, theirs, b)
                 lthrough = one_away_through(T, 2 + p, nb, theirs, b) if has_loss != 0 else 0
                 # new winning cells first; a move that loses at once last; new losing cells cost
-                score = ((popcount(through) * 4 - popcount(lthrough)) << 8) - i
+                score = ((popcount(through) * 4 - popcount(lthrough)) << 40) - i
+                if by_history:
+                    score += tt.history[hist + b] << 4
                 if (lose_now >> b) & 1 != 0:
-                    score = -(1 << 20) - i
+                    score = -(1 << 60) - i
                 elif (answer >> b) & 1 != 0:
-                    score += 128
+                    score += 1 << 39
                 k = m
                 while k > first and buf[base + STRIDE * (k - 1) + 1] < score:
                     for w in range(STRIDE):
@@ -311,8 +320,16 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
                     cwt = (wm & ~bit) | through
                     clm = lt & ~bit
                     clt = (lm & ~bit) | lthrough
-                v = -_negamax(T, tt, cnt, ctrl, buf, theirs, nm, cwm, cwt, clm, clt, o, hts, n + 1, -beta, -alpha,
-                              depth - 1, use_tt)
+                # after the first move, a null window shows a move no better (principal
+                # variation search); only a move that beats it is searched again on the full window
+                scout = best_c >= 0 and beta - alpha > 1
+                while True:
+                    top = alpha + 1 if scout else beta
+                    v = -_negamax(T, tt, cnt, ctrl, buf, theirs, nm, cwm, cwt, clm, clt, o, hts, n + 1, -top, -alpha,
+                                  depth - 1, use_tt)
+                    if not (scout and alpha < v < beta and cnt[1] == 0):
+                        break
+                    scout = False
                 hts[c] -= 1
                 if cnt[1] != 0:
                     return 0
@@ -323,6 +340,8 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
                     alpha = v
                     if alpha >= beta:
                         cut = True
+                        if by_history and tt.history[hist + b] < HISTORY_CAP:
+                            tt.history[hist + b] += depth * depth
                         break
         if cut or ordered:
             break

@@ -60,14 +60,15 @@ class Searcher:
         self.deadline = 0.0  # of the whole search: set by start
         n_tt = 1 << (min(tt_bits, 16) if compiled.pure else tt_bits)
         buf_size = (self.cells + 2) * kernel.STRIDE * rules.columns
+        n_history = 2 * (rules.rows + 1) * rules.columns  # per side, per bit of the layout
         if compiled.pure:
-            self.tt = self.kernel.TT([0] * (3 * n_tt))
+            self.tt = self.kernel.TT([0] * (3 * n_tt), [0] * n_history)
             self.buf = [0] * buf_size
             self.cnt = [0, 0, 0]
             self.ctrl = [0.0]
         else:
             # np.full touches every page now, so the first timed search pays no page faults
-            self.tt = self.kernel.TT(np.full(3 * n_tt, 0, np.int64))
+            self.tt = self.kernel.TT(np.full(3 * n_tt, 0, np.int64), np.zeros(n_history, np.int64))
             self.buf = np.zeros(buf_size, np.int64)
             self.cnt = np.zeros(3, np.int64)  # nodes, aborted, horizon reached (see kernel.negamax)
             self.ctrl = np.zeros(1, np.float64)  # the current phase's deadline
@@ -87,10 +88,10 @@ class Searcher:
         _WARM.append(True)
 
     def clear(self) -> None:
-        """Forget the transposition table."""
-        slots = self.tt.slots
-        for i in range(len(slots)) if self.compiled.pure else [slice(None)]:
-            slots[i] = 0
+        """Forget the transposition table and the move history."""
+        for words in self.tt:
+            for i in range(len(words)) if self.compiled.pure else [slice(None)]:
+                words[i] = 0
 
     # -- positions and the clock ------------------------------------------------
     def position(self, board: Board, player: int) -> Position:
@@ -124,6 +125,9 @@ class Searcher:
         self.deadline = t0 + time_limit - min(0.03 * time_limit, 0.02)
         self.ctrl[0] = self.deadline
         self.cnt[0] = self.cnt[1] = self.cnt[2] = 0
+        history = self.tt.history  # halved: what ordered the last move's search counts less in this one
+        for i in range(len(history)) if self.compiled.pure else [slice(None)]:
+            history[i] >>= 1
         return t0
 
     def resume(self, until: float) -> None:
@@ -322,7 +326,12 @@ class Searcher:
             self.ctrl[0] = t_it + 3600.0 if d <= 2 else deadline
             alpha, cur_c, cur_v = -INF, None, -INF
             for c in [result.column] + [m for m in moves if m != result.column]:
-                v = self.move_value(pos, c, d, alpha, INF)
+                if cur_c is None:
+                    v = self.move_value(pos, c, d, alpha, INF)
+                else:  # a null window first: most moves need only be shown no better
+                    v = self.move_value(pos, c, d, alpha, alpha + 1)
+                    if v > alpha and not self.aborted():
+                        v = self.move_value(pos, c, d, alpha, INF)
                 if self.aborted():
                     break
                 if v > cur_v:

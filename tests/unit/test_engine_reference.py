@@ -41,6 +41,38 @@ def test_pure_kernel_agrees_with_compiled_kernel():
         assert (a.value, a.plies, a.best_moves) == (b.value, b.plies, b.best_moves)
 
 
+def _deepening(engine: Engine, board: Board, player: int, depth: int) -> tuple[int, int, int]:
+    """(column, score, nodes) of an iterative deepening to ``depth``."""
+    s = engine.search
+    pos = s.position(board, player)
+    s.start(600.0)
+    found = s.deepen(pos, depth)
+    return found.column, found.score, s.nodes
+
+
+@pytest.mark.parametrize("name", ["mixed", "misere"])
+def test_pure_kernel_deepens_as_the_compiled_kernel(name):
+    """Short of the end the search orders moves by its history and scouts with null windows:
+    both back ends must keep the same history, searching the same nodes to the same move."""
+    rules = variant(name, 6, 5)
+    fast, slow = Engine(rules), Engine(rules, pure=True)
+    for board, player in random_positions(rules, 3, 6, 11):
+        assert _deepening(fast, board, player, 6) == _deepening(slow, board, player, 6)
+
+
+def test_a_cleared_engine_deepens_as_a_fresh_one():
+    """clear() forgets the move history with the table (the opening book relies on
+    deepening_move giving one board one move): after other searches, the same nodes again."""
+    rules = variant("standard", 6, 7)
+    used, fresh = Engine(rules), Engine(rules)
+    positions = random_positions(rules, 4, 8, 21)
+    for board, player in positions[1:]:
+        _deepening(used, board, player, 9)
+    used.clear()
+    board, player = positions[0]
+    assert _deepening(used, board, player, 9) == _deepening(fresh, board, player, 9)
+
+
 def test_boards_too_big_for_one_word_use_the_pure_kernel():
     rules = variant("standard", 8, 8)  # 8 * 9 = 72 bits
     engine = Engine(rules)
