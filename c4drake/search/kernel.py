@@ -5,6 +5,12 @@ placement tests live there and the leaf evaluation in
 :mod:`c4drake.search.kernel_eval`, and this module hands both on to its
 callers. Bit layout as in :mod:`c4drake.game.rules`: bit ``c * (rows + 1) + r``.
 
+After a node's first move the others are scouted with a null window and
+searched again on the full window only when they beat it (principal variation
+search); short of the end, moves that make as many new threats are ordered by
+their history of cut-offs (per side and cell, kept beside the table), which in
+searches to the end cost nodes and so is left out there.
+
 Scores are from the side to move. A win at absolute chip count ``t`` (the
 number of chips on the board once the game is over) scores
 ``SCALE * (cells + 1 - t)``; a loss is the negation; a draw 0. Heuristic

@@ -33,9 +33,8 @@ engine (:mod:`c4drake.search.engine`) carries out:
   do not, the deepest iterative-deepening search in the rest of the limit
   picks the one that loses last. Where the solve does not finish (and from
   the start with more than ``SOLVE_EMPTY`` empty cells) it deepens on 70% of
-  what is left (with 40%, house W 89 L 10 and five W 78 L 1 against `paper`,
-  100 games at 2 s; with 70%, W 92 L 8 and W 81 L 1, as level 5's W 92 L 8 and
-  W 82 L 2; 40% in the classic game, whose solver checks faster), then
+  what is left (40% in the classic game, whose solver checks faster: the
+  README's match figures say what each share did), then
   spends the rest trying to prove that the move found loses (in rules of
   take-even's kind outside the classic game, delayed take-even is asked
   first, on ``TAKE_EVEN_CHECK_SHARE`` of that time); a refuted move is
@@ -47,8 +46,7 @@ engine (:mod:`c4drake.search.engine`) carries out:
   checking the moves one by one in a lost position refuted the deepening's
   best moves and then played whichever move's check ran out of time, often
   one the heuristic ranked far lower, where a position proved lost is played
-  for the opponent's mistakes as above (level 5 against `paper`, 100 games at
-  2 s: W 69 L 30 -> W 80 L 20, every loss forced). Under ways to win it proves
+  for the opponent's mistakes as above (figures in the README). Under ways to win it proves
   the second player's wins that the search cannot see: on "own, other, other,
   own in a row" red's only winning move after "4613060" in a twentieth of a
   second, where `perfect` had played a losing one.
