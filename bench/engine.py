@@ -45,6 +45,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's 
 from c4drake.game.board import RED, YELLOW, Board, other  # noqa: E402
 from c4drake.game.match import opening, play_game, random_chooser  # noqa: E402
 from c4drake.game.rules import Condition, RuleSet, standard  # noqa: E402
+from c4drake.search import kernel  # noqa: E402
 from c4drake.search.engine import Engine  # noqa: E402
 from c4drake.search.levels import Level, parse_level  # noqa: E402
 from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant  # noqa: E402
@@ -415,6 +416,9 @@ def main() -> None:
     ap.add_argument("--cap", type=float, default=20.0, help="seconds at most per position (nodes, exact)")
     ap.add_argument("--json-out", help="nodes: write every position's figures to this file")
     args = ap.parse_args()
+    # Without numba the same code runs as plain Python, tens of times slower: say so first,
+    # since a run of the matches without it plays a much weaker engine.
+    print("kernel: plain Python (numba missing or C4DRAKE_NO_JIT=1)" if kernel.PURE else "kernel: compiled by numba")
     parts = args.only.split(",")
     if "verify" in parts:
         verify()
