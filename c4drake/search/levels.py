@@ -33,8 +33,8 @@ engine (:mod:`c4drake.search.engine`) carries out:
   do not, the deepest iterative-deepening search in the rest of the limit
   picks the one that loses last. Where the solve does not finish (and from
   the start with more than ``SOLVE_EMPTY`` empty cells) it deepens on 70% of
-  what is left (40% in the classic game, whose solver checks faster: the
-  README's match figures say what each share did), then
+  what is left (40% in the classic game, whose solver checks faster: see
+  ``Strong.classic_deepen_share``), then
   spends the rest trying to prove that the move found loses (in rules of
   take-even's kind outside the classic game, delayed take-even is asked
   first, on ``TAKE_EVEN_CHECK_SHARE`` of that time); a refuted move is
@@ -108,7 +108,8 @@ class Strong:
     solve_share: float  # of the limit, for the root win/draw/loss solve
     deepen_share: float  # of what is left, for the deepening before the move it found is checked
     # deepen_share in the classic game, where the classic solver checks the move (several times
-    # faster: with 70% `perfect` lost 1 classic game in 500 to `paper`); None: no classic help
+    # faster: with 70% `perfect` lost 1 classic game in 500 to `paper`, as yellow after "66", a
+    # won opening for yellow by the book); None: no classic help
     classic_deepen_share: float | None = None
 
     @property
