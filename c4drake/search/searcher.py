@@ -50,6 +50,12 @@ class Position:
                    [c for c in compiled.order if board.heights[c] < board.rows])
 
 
+def _every(words: Any, pure: bool) -> Any:
+    """Indices that reach every word of one of the kernel's arrays: one by one in the
+    pure back end's lists, one slice of a numpy array."""
+    return range(len(words)) if pure else (slice(None),)
+
+
 class Searcher:
     """Negamax with alpha-beta, iterative deepening, a transposition table and exact solving."""
 
@@ -60,7 +66,7 @@ class Searcher:
         self.deadline = 0.0  # of the whole search: set by start
         n_tt = 1 << (min(tt_bits, 16) if compiled.pure else tt_bits)
         buf_size = (self.cells + 2) * kernel.STRIDE * rules.columns
-        n_history = 2 * (rules.rows + 1) * rules.columns  # per side, per bit of the layout
+        n_history = 2 * int(self.tables.geo[kernel.G_BITS])  # per side, per bit of the layout
         if compiled.pure:
             self.tt = self.kernel.TT([0] * (3 * n_tt), [0] * n_history)
             self.buf = [0] * buf_size
@@ -90,7 +96,7 @@ class Searcher:
     def clear(self) -> None:
         """Forget the transposition table and the move history."""
         for words in self.tt:
-            for i in range(len(words)) if self.compiled.pure else [slice(None)]:
+            for i in _every(words, self.compiled.pure):
                 words[i] = 0
 
     # -- positions and the clock ------------------------------------------------
@@ -126,7 +132,7 @@ class Searcher:
         self.ctrl[0] = self.deadline
         self.cnt[0] = self.cnt[1] = self.cnt[2] = 0
         history = self.tt.history  # halved: what ordered the last move's search counts less in this one
-        for i in range(len(history)) if self.compiled.pure else [slice(None)]:
+        for i in _every(history, self.compiled.pure):
             history[i] >>= 1
         return t0
 
