@@ -62,8 +62,8 @@ def book_move(book: OpeningBook, pos: Position) -> Solved | None:
 
 
 class ClassicProver:
-    """The classic solver asked the general search's two questions (:meth:`Searcher.solve_wdl`,
-    :meth:`Searcher.loses`), to that search's deadline, its nodes counted as that search's."""
+    """The classic solver asked the general search's questions (:meth:`Searcher.solve_wdl`,
+    :meth:`Searcher.loses`, :meth:`Searcher.winning_replies`), to that search's deadline, its nodes counted as that search's."""
 
     def __init__(self, solver: ClassicSolver, search: Searcher) -> None:
         self.solver, self.search = solver, search
@@ -77,7 +77,11 @@ class ClassicProver:
     def loses(self, pos: Position, column: int) -> bool | None:
         return self._run(self.solver.move_loses, pos, column)
 
-    def _run(self, method: Any, pos: Position, *args: int) -> Any:
+    def winning_replies(self, pos: Position, column: int,
+                        replies: list[int] | None = None) -> tuple[int, int] | None:
+        return self._run(self.solver.winning_replies, pos, column, replies)
+
+    def _run(self, method: Any, pos: Position, *args: Any) -> Any:
         before = int(self.solver.cnt[0])
         result = method(pos.mine, pos.mine | pos.theirs, pos.chips, *args, until=self.search.phase_deadline)
         self.search.count(int(self.solver.cnt[0]) - before)

@@ -206,6 +206,28 @@ class ClassicSolver:
         self.cnt[1] = 0
         return self._null(c2, m2, n2, 0)  # is the opponent's score above a draw?
 
+    def winning_replies(self, cur: int, mask: int, n: int, column: int, replies: list[int] | None = None,
+                        until: float = np.inf) -> tuple[int, int] | None:
+        """After ``column`` (which must not end the game), how many of the opponent's
+        ``replies`` (default: all it has) win for it, of how many; None if the clock time
+        ``until`` came first."""
+        c2, m2, n2 = self.after(cur, mask, n, column)
+        if replies is None:
+            replies = [r for r in range(W) if not m2 & (1 << (r * (H + 1) + H - 1))]
+        self.until[0] = until
+        self.cnt[1] = 0
+        wins = 0
+        for r in replies:
+            c3, m3, n3 = self.after(c2, m2, n2, r)
+            if self.won_by_last(c3, m3):
+                wins += 1
+            elif n3 < CELLS and not _can_win_now(c3, m3):
+                above_loss = self._null(c3, m3, n3, -1)  # does the side to move escape the loss?
+                if above_loss is None:
+                    return None
+                wins += not above_loss
+        return wins, len(replies)
+
     def best(self, moves: str, until: float = np.inf) -> Solved | None:
         """:meth:`best_position` after 0-based column digits from the empty board."""
         cur, mask, n = self.position(moves)

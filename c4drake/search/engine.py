@@ -168,8 +168,8 @@ class Engine:
         """Levels 5 and perfect: a win/draw/loss solve, then a checked deepening.
 
         A proven win or draw is kept with a move that keeps it (any such move
-        does: the game is finite). In a proven loss the deepening's move is
-        played, which gives a weaker opponent the most chances to go wrong.
+        does: the game is finite). In a proven loss the move that gives a weaker
+        opponent the most chances to go wrong is played (:meth:`_lost`).
         Where the solve does not finish (and from the start with over
         ``SOLVE_EMPTY`` empty cells, where it rarely would) the deepening's move
         is played unless it is proven to lose (:meth:`_guarded`). The two levels
@@ -219,18 +219,22 @@ class Engine:
                                     best)
         if wdl.value >= 0:
             return _proven(empty, wdl, s.nodes, t0)
-        return self._lost(pos, t0)
+        return self._lost(pos, t0, prover)
 
-    def _lost(self, pos: Position, t0: float) -> Choice:
+    def _lost(self, pos: Position, t0: float, counter: lost.ReplyCounter | None = None,
+              deepened: Deepening | None = None) -> Choice:
         """The move in a proven loss that gives a weaker opponent the most chances to go wrong:
-        of those that leave it the largest share of replies that do not win (:mod:`c4drake.search.lost`),
-        the deepening's over the rest of the limit, which puts the loss furthest off."""
+        of those that leave it the largest share of replies that do not win (:mod:`c4drake.search.lost`,
+        counted by ``counter``: the classic solver where it helps), the deepening's over the rest of
+        the limit, which puts the loss furthest off. Where no count finished, ``deepened``, a
+        deepening over every move already made, is played if given."""
         s = self.search
         now = time.perf_counter()
         s.resume(now + LOST_COUNT_SHARE * (s.deadline - now))
-        moves = lost.hardest_moves(s, pos)
+        moves = lost.hardest_moves(s, pos, counter)
         s.resume(s.deadline)
-        choice = self._from_deepening(pos, s.deepen(pos, s.cells, moves), t0)
+        found = deepened if deepened is not None and len(moves) == len(pos.legal) else s.deepen(pos, s.cells, moves)
+        choice = self._from_deepening(pos, found, t0)
         if not choice.exact:
             choice.value, choice.exact = -1, True
         return choice
@@ -280,11 +284,10 @@ class Engine:
                     return choice
                 moves.remove(found.column)
             if not moves:
-                # every move loses: the first deepening's choice, made over all of them, which
-                # puts the loss as far off as that search could see
-                choice = self._from_deepening(pos, first, t0)
-                choice.value, choice.exact = -1, True
-                return choice
+                # every move loses: played for the opponent's mistakes in the time left, else the
+                # first deepening's choice, made over all of them, which puts the loss as far off
+                # as that search could see
+                return self._lost(pos, t0, prover, first)
             now = time.perf_counter()
             s.resume(now + REDEEPEN_SHARE * (deadline - now))
             found = s.deepen(pos, s.cells, moves)

@@ -27,18 +27,22 @@ engine (:mod:`c4drake.search.engine`) carries out:
   all its time on a hard first move while a later one wins in a few thousand
   nodes). Then a win/draw/loss solve on half the limit (a proven
   win or draw is kept, and the rest of the limit finds the fastest win). In
-  a lost position with at most ``SOLVE_EMPTY`` empty cells it counts, for
-  each move, the opponent's replies that still win (``LOST_COUNT_SHARE`` of
-  the time left); of the moves that leave the largest share of replies that
-  do not, the deepest iterative-deepening search in the rest of the limit
-  picks the one that loses last. Where the solve does not finish (and from
+  a lost position with at most ``SOLVE_EMPTY`` empty cells it sets the
+  opponent traps (:mod:`c4drake.search.lost`): it asks, for each move,
+  whether the replies a ``TRAP_DEPTH``-ply look ahead likes best still win,
+  and where no move sets a trap, how many of all replies still win
+  (``LOST_COUNT_SHARE`` of the time left; in the classic game the classic
+  solver answers); of the moves that leave the largest share not winning,
+  the deepest iterative-deepening search in the rest of the limit picks the
+  one that loses last. Where the solve does not finish (and from
   the start with more than ``SOLVE_EMPTY`` empty cells) it deepens on 70% of
   what is left (40% in the classic game, whose solver checks faster: see
   ``Strong.classic_deepen_share``), then
   spends the rest trying to prove that the move found loses (in rules of
   take-even's kind outside the classic game, delayed take-even is asked
   first, on ``TAKE_EVEN_CHECK_SHARE`` of that time); a refuted move is
-  dropped and the search repeats over the others.
+  dropped and the search repeats over the others; once every move is
+  refuted, the position is proved lost and played as above in the time left.
   In rules of take-even's kind outside the classic game delayed take-even
   first gets ``TAKE_EVEN_MOVE_SHARE`` of the limit to prove the position itself
   won or lost, with what it proved at the game's earlier moves kept
@@ -130,6 +134,9 @@ THREAT_SHARE = 0.1  # of the limit, for the search for a forced win by threats (
 SCAN_SHARE = 0.2  # of the limit, for proving each move a win in turn before the root solve (Searcher.win_scan)
 REDEEPEN_SHARE = 0.4  # after a refuted move, the share of the time left for deepening over the moves left
 LOST_COUNT_SHARE = 0.6  # in a proven loss, of the time left, for counting each move's winning replies
+# in a proven loss, how far the opponent is taken to look ahead when the robot sets it traps: two
+# plies, as the paper's robot and, roughly, a casual player (lost.natural_replies)
+TRAP_DEPTH = 2
 
 
 class UnknownLevel(ValueError):

@@ -4,31 +4,71 @@ Against perfect play every move of a lost position loses, but a weaker
 opponent may still go wrong, and the move decides how often it can. Playing
 on for the longest loss, the plain choice, can leave the opponent a single
 natural way on: in misère endgames it often left every reply winning, where
-another move let half of them throw the win away. So the moves are ranked by
-the share of the opponent's replies that do not keep its win, and the
-deepening picks among the best of them the one that loses last
-(:meth:`c4drake.search.engine.Engine._lost`).
+another move let half of them throw the win away. Counting replies alone
+treats the opponent as one who picks at random, though, and a weaker player
+picks what a short look ahead shows: in the classic game, after the move that
+left `paper` one winning reply in seven, that reply was the one its two-ply
+search liked best, and it found it every time. So the opponent is modelled as
+a player who looks ``TRAP_DEPTH`` plies ahead with the robot's own evaluation:
+first the moves after which the replies that model likes best do not keep the
+win (traps), then, where there is none, the moves that leave the largest share
+of all replies not winning; the deepening picks among them the one that loses
+last (:meth:`c4drake.search.engine.Engine._lost`).
 """
 from __future__ import annotations
 
-from c4drake.search.levels import SOLVE_EMPTY
+from collections.abc import Callable
+from typing import Protocol
+
+from c4drake.search.levels import SOLVE_EMPTY, TRAP_DEPTH
 from c4drake.search.searcher import Position, Searcher
 
 
-def hardest_moves(s: Searcher, pos: Position) -> list[int]:
-    """The moves after which the largest share of the opponent's replies do not win, as
-    far as the phase's time allows them to be counted; every legal move where none leaves
-    a reply that does not win, or not all were counted (with over ``SOLVE_EMPTY`` empty
-    cells they are not tried: the counts would not finish)."""
-    shares: dict[int, float] = {}
-    if s.cells - pos.chips <= SOLVE_EMPTY:
-        for c in pos.legal:
-            if s.ends_game(pos, c):  # in a lost position, a loss on the spot
-                continue
-            counted = s.winning_replies(pos, c)
+class ReplyCounter(Protocol):
+    """What counts the opponent's winning replies: the general search, or the classic solver
+    (:class:`c4drake.search.classic.ClassicProver`), several times faster in the classic game."""
+
+    def winning_replies(self, pos: Position, column: int,
+                        replies: list[int] | None = None) -> tuple[int, int] | None: ...
+
+
+def natural_replies(s: Searcher, pos: Position, column: int) -> list[int] | None:
+    """The opponent's replies to ``column`` that a ``TRAP_DEPTH``-ply search with the robot's
+    evaluation rates best (all of them where they tie); None if the deadline came first."""
+    after = s.played(pos, column)
+    values = s.root_values(after, TRAP_DEPTH, use_tt=False)
+    if values is None:
+        return None
+    top = max(values.values())
+    return [r for r in after.legal if values[r] == top]
+
+
+def hardest_moves(s: Searcher, pos: Position, counter: ReplyCounter | None = None) -> list[int]:
+    """The moves that set the opponent a trap, else those after which the largest share of
+    its replies do not win, as far as the phase's time allows ``counter`` (``s`` by default)
+    to count them; every legal move where none does, or not all were counted (with over
+    ``SOLVE_EMPTY`` empty cells they are not tried: the counts would not finish)."""
+    counter = s if counter is None else counter
+    if s.cells - pos.chips > SOLVE_EMPTY:
+        return list(pos.legal)
+    moves = [c for c in pos.legal if not s.ends_game(pos, c)]  # in a lost position, a loss on the spot
+
+    def best_by(replies: Callable[[int], list[int] | None]) -> list[int] | None:
+        shares: dict[int, float] = {}
+        for c in moves:
+            chosen = replies(c)
+            counted = None if chosen is None else counter.winning_replies(pos, c, chosen)
             if counted is None:
-                return list(pos.legal)
-            wins, replies = counted
-            shares[c] = (replies - wins) / replies
-    top = max(shares.values(), default=0.0)
-    return [c for c in pos.legal if shares.get(c) == top] if top > 0 else list(pos.legal)
+                return None
+            wins, count = counted
+            shares[c] = (count - wins) / count
+        top = max(shares.values(), default=0.0)
+        return [c for c in moves if shares[c] == top] if top > 0 else []
+
+    for replies in (lambda c: natural_replies(s, pos, c), lambda c: s.played(pos, c).legal):
+        found = best_by(replies)
+        if found is None:
+            return list(pos.legal)
+        if found:
+            return found
+    return list(pos.legal)

@@ -250,24 +250,27 @@ class Searcher:
         v = self.move_value(pos, column, EXACT_DEPTH, -1, 0)
         return None if self.aborted() else v <= -1
 
-    def winning_replies(self, pos: Position, column: int) -> tuple[int, int] | None:
-        """After ``column`` (which must not end the game), how many of the opponent's replies
-        are proved to win for it, of how many it has; None if the deadline came first.
-
-        In a lost position the move that leaves the fewest winning replies asks the most of
-        the opponent: a weaker one goes wrong there most often (:meth:`Engine._lost`)."""
+    def played(self, pos: Position, column: int) -> Position:
+        """The position after the side to move drops a chip in ``column`` (the opponent to move)."""
         h = pos.heights.copy()
-        nm = pos.mine | (1 << self.cell(pos, column))
         h[column] += 1
         legal = [c for c in pos.legal if c != column or int(h[c]) < self.rules.rows]
-        after = Position(1 - pos.side, pos.theirs, nm, pos.chips + 1, h, legal)
+        return Position(1 - pos.side, pos.theirs, pos.mine | (1 << self.cell(pos, column)), pos.chips + 1, h, legal)
+
+    def winning_replies(self, pos: Position, column: int,
+                        replies: list[int] | None = None) -> tuple[int, int] | None:
+        """After ``column`` (which must not end the game), how many of the opponent's
+        ``replies`` (default: all it has) are proved to win for it, of how many; None if the
+        deadline came first (:mod:`c4drake.search.lost` plays lost positions by them)."""
+        after = self.played(pos, column)
+        replies = after.legal if replies is None else replies
         wins = 0
-        for c in legal:
+        for c in replies:
             v = self.move_value(after, c, EXACT_DEPTH, 0, 1)
             if self.aborted():
                 return None
             wins += v > 0
-        return wins, len(legal)
+        return wins, len(replies)
 
     def ends_game(self, pos: Position, column: int) -> bool:
         """Whether playing ``column`` ends the game at once (a way to win or lose, a full board)."""
