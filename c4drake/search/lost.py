@@ -35,7 +35,7 @@ class ReplyCounter(Protocol):
 def natural_replies(s: Searcher, pos: Position, column: int) -> list[int] | None:
     """The opponent's replies to ``column`` that a ``TRAP_DEPTH``-ply search with the robot's
     evaluation rates best (all of them where they tie); None if the deadline came first."""
-    after = s.played(pos, column)
+    after = pos.played(column, s.rules.rows)
     values = s.root_values(after, TRAP_DEPTH, use_tt=False)
     if values is None:
         return None
@@ -65,7 +65,7 @@ def hardest_moves(s: Searcher, pos: Position, counter: ReplyCounter | None = Non
         top = max(shares.values(), default=0.0)
         return [c for c in moves if shares[c] == top] if top > 0 else []
 
-    for replies in (lambda c: natural_replies(s, pos, c), lambda c: s.played(pos, c).legal):
+    for replies in (lambda c: natural_replies(s, pos, c), lambda c: pos.played(c, s.rules.rows).legal):
         found = best_by(replies)
         if found is None:
             return list(pos.legal)

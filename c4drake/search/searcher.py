@@ -49,6 +49,14 @@ class Position:
         return cls(0 if player == YELLOW else 1, mine, theirs, sum(board.heights), compiled.int_array(board.heights),
                    [c for c in compiled.order if board.heights[c] < board.rows])
 
+    def played(self, column: int, rows: int) -> Position:
+        """The position after the side to move drops a chip in ``column`` (the opponent to move)."""
+        h = self.heights.copy()
+        h[column] += 1
+        legal = [c for c in self.legal if c != column or int(h[c]) < rows]
+        chip = 1 << bit(int(self.heights[column]), column, rows)
+        return Position(1 - self.side, self.theirs, self.mine | chip, self.chips + 1, h, legal)
+
 
 def _every(words: Any, pure: bool) -> Any:
     """Indices that reach every word of one of the kernel's arrays: one by one in the
@@ -250,19 +258,12 @@ class Searcher:
         v = self.move_value(pos, column, EXACT_DEPTH, -1, 0)
         return None if self.aborted() else v <= -1
 
-    def played(self, pos: Position, column: int) -> Position:
-        """The position after the side to move drops a chip in ``column`` (the opponent to move)."""
-        h = pos.heights.copy()
-        h[column] += 1
-        legal = [c for c in pos.legal if c != column or int(h[c]) < self.rules.rows]
-        return Position(1 - pos.side, pos.theirs, pos.mine | (1 << self.cell(pos, column)), pos.chips + 1, h, legal)
-
     def winning_replies(self, pos: Position, column: int,
                         replies: list[int] | None = None) -> tuple[int, int] | None:
         """After ``column`` (which must not end the game), how many of the opponent's
         ``replies`` (default: all it has) are proved to win for it, of how many; None if the
         deadline came first (:mod:`c4drake.search.lost` plays lost positions by them)."""
-        after = self.played(pos, column)
+        after = pos.played(column, self.rules.rows)
         replies = after.legal if replies is None else replies
         wins = 0
         for c in replies:
