@@ -63,7 +63,8 @@ def book_move(book: OpeningBook, pos: Position) -> Solved | None:
 
 class ClassicProver:
     """The classic solver asked the general search's questions (:meth:`Searcher.solve_wdl`,
-    :meth:`Searcher.loses`, :meth:`Searcher.winning_replies`), to that search's deadline, its nodes counted as that search's."""
+    :meth:`Searcher.loses`, :meth:`Searcher.winning_replies`), to that search's deadline, its
+    nodes counted as that search's."""
 
     def __init__(self, solver: ClassicSolver, search: Searcher) -> None:
         self.solver, self.search = solver, search

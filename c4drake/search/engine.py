@@ -224,10 +224,11 @@ class Engine:
     def _lost(self, pos: Position, t0: float, counter: lost.ReplyCounter | None = None,
               deepened: Deepening | None = None) -> Choice:
         """The move in a proven loss that gives a weaker opponent the most chances to go wrong:
-        of those that leave it the largest share of replies that do not win (:mod:`c4drake.search.lost`,
-        counted by ``counter``: the classic solver where it helps), the deepening's over the rest of
-        the limit, which puts the loss furthest off. Where no count finished, ``deepened``, a
-        deepening over every move already made, is played if given."""
+        of those that set it a trap, else of those that leave it the largest share of replies that
+        do not win (:mod:`c4drake.search.lost`, answered by ``counter``: the classic solver where it
+        helps), the deepening's over the rest of the limit, which puts the loss furthest off.
+        Where no count finished, ``deepened``, a deepening over every move already made, is played
+        if given."""
         s = self.search
         now = time.perf_counter()
         s.resume(now + LOST_COUNT_SHARE * (s.deadline - now))

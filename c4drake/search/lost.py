@@ -8,12 +8,13 @@ another move let half of them throw the win away. Counting replies alone
 treats the opponent as one who picks at random, though, and a weaker player
 picks what a short look ahead shows: in the classic game, after the move that
 left `paper` one winning reply in seven, that reply was the one its two-ply
-search liked best, and it found it every time. So the opponent is modelled as
-a player who looks ``TRAP_DEPTH`` plies ahead with the robot's own evaluation:
-first the moves after which the replies that model likes best do not keep the
-win (traps), then, where there is none, the moves that leave the largest share
-of all replies not winning; the deepening picks among them the one that loses
-last (:meth:`c4drake.search.engine.Engine._lost`).
+search liked best, and it found it (8 classic games of 500 lost that way,
+where there had been 1). So the opponent is modelled as a player who looks
+``TRAP_DEPTH`` plies ahead with the robot's own evaluation: first the moves
+after which the replies that model likes best do not keep the win (traps),
+then, where there is none, the moves that leave the largest share of all
+replies not winning; the deepening picks among them the one that loses last
+(:meth:`c4drake.search.engine.Engine._lost`).
 """
 from __future__ import annotations
 
