@@ -130,6 +130,11 @@ def _negamax(cur, mask, n, alpha, beta, keys, vals, order, buf, cnt, until):
     return alpha
 
 
+def _full(mask: int, column: int) -> bool:
+    """Whether ``column``'s top cell is taken."""
+    return bool(mask & (1 << (column * (H + 1) + H - 1)))
+
+
 def _can_win_now(cur: int, mask: int) -> bool:
     """Whether the side to move has a playable winning cell (negamax assumes not)."""
     return bool(_winning_cells(cur, mask) & (mask + BOTTOM) & BOARD)
@@ -158,7 +163,7 @@ class ClassicSolver:
         cur = mask = 0
         for n, ch in enumerate(moves):
             c = int(ch)
-            if mask & (1 << (c * (H + 1) + H - 1)):
+            if _full(mask, c):
                 raise ValueError(f"column {c} is full at move {n + 1} of {moves!r}")
             cur ^= mask
             mask |= mask + (1 << (c * (H + 1)))
@@ -179,6 +184,18 @@ class ClassicSolver:
         r = _negamax(cur, mask, n, lo, lo + 1, self.keys, self.vals, self.order, self.buf, self.cnt, self.until)
         return None if self.cnt[1] else r > lo
 
+    def _above_after_move(self, cur: int, mask: int, n: int, lo: int) -> bool | None:
+        """Is the score of the side to move above ``lo``, a move having just been played? The
+        game's end and a win at once are read off the board, the rest by a null-window search;
+        None once the clock ran out."""
+        if self.won_by_last(cur, mask):
+            return -1 > lo
+        if n >= CELLS:
+            return 0 > lo
+        if _can_win_now(cur, mask):
+            return 1 > lo
+        return self._null(cur, mask, n, lo)
+
     def wdl(self, cur: int, mask: int, n: int) -> int | None:
         """1, 0 or -1 for the side to move (the game must not be over); None on timeout."""
         if _can_win_now(cur, mask):
@@ -197,14 +214,9 @@ class ClassicSolver:
 
     def move_loses(self, cur: int, mask: int, n: int, column: int, until: float = np.inf) -> bool | None:
         """Does playing ``column`` lose against best play? None if the clock time ``until`` came first."""
-        c2, m2, n2 = self.after(cur, mask, n, column)
-        if self.won_by_last(c2, m2) or n2 >= CELLS:
-            return False
-        if _can_win_now(c2, m2):
-            return True  # the opponent wins at once
         self.until[0] = until
         self.cnt[1] = 0
-        return self._null(c2, m2, n2, 0)  # is the opponent's score above a draw?
+        return self._above_after_move(*self.after(cur, mask, n, column), 0)  # is the opponent's score above a draw?
 
     def winning_replies(self, cur: int, mask: int, n: int, column: int, replies: list[int] | None = None,
                         until: float = np.inf) -> tuple[int, int] | None:
@@ -213,19 +225,15 @@ class ClassicSolver:
         ``until`` came first."""
         c2, m2, n2 = self.after(cur, mask, n, column)
         if replies is None:
-            replies = [r for r in range(W) if not m2 & (1 << (r * (H + 1) + H - 1))]
+            replies = [r for r in range(W) if not _full(m2, r)]
         self.until[0] = until
         self.cnt[1] = 0
         wins = 0
         for r in replies:
-            c3, m3, n3 = self.after(c2, m2, n2, r)
-            if self.won_by_last(c3, m3):
-                wins += 1
-            elif n3 < CELLS and not _can_win_now(c3, m3):
-                above_loss = self._null(c3, m3, n3, -1)  # does the side to move escape the loss?
-                if above_loss is None:
-                    return None
-                wins += not above_loss
+            escapes = self._above_after_move(*self.after(c2, m2, n2, r), -1)  # does the side to move escape the loss?
+            if escapes is None:
+                return None
+            wins += not escapes
         return wins, len(replies)
 
     def best(self, moves: str, until: float = np.inf) -> Solved | None:
@@ -246,24 +254,15 @@ class ClassicSolver:
         column in that order."""
         self.until[0] = until
         self.cnt[1] = 0
-        legal = [c for c in ORDER if not mask & (1 << (c * (H + 1) + H - 1))]
+        legal = [c for c in ORDER if not _full(mask, c)]
         legal.sort(key=lambda c: -popcount(_winning_cells(cur | (mask + (1 << (c * (H + 1)))) & ~mask, mask)))
         value = self.wdl(cur, mask, n)
         if value is None or value < 0:
             return None if value is None else Solved(value, legal[0])
         for c in legal:
-            c2, m2, n2 = self.after(cur, mask, n, c)
-            if self.won_by_last(c2, m2):
-                return Solved(value, c)  # a win on the spot (the value is then a win)
-            if n2 >= CELLS:
-                kept = value == 0
-            elif _can_win_now(c2, m2):
-                kept = False  # the opponent wins at once
-            else:
-                above = self._null(c2, m2, n2, -value)  # is the opponent's score above -value?
-                if above is None:
-                    return None
-                kept = not above
-            if kept:
+            above = self._above_after_move(*self.after(cur, mask, n, c), -value)  # the opponent's score above -value?
+            if above is None:
+                return None
+            if not above:
                 return Solved(value, c)
         raise AssertionError(f"no column keeps the value {value}")  # the proofs disagree

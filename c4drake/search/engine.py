@@ -227,8 +227,8 @@ class Engine:
         of those that set it a trap, else of those that leave it the largest share of replies that
         do not win (:mod:`c4drake.search.lost`, answered by ``counter``: the classic solver where it
         helps), the deepening's over the rest of the limit, which puts the loss furthest off.
-        Where no count finished, ``deepened``, a deepening over every move already made, is played
-        if given."""
+        Where the counts single out no move, ``deepened``, a deepening over every move already
+        made, is played if given."""
         s = self.search
         now = time.perf_counter()
         s.resume(now + LOST_COUNT_SHARE * (s.deadline - now))

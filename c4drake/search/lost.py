@@ -18,7 +18,6 @@ replies not winning; the deepening picks among them the one that loses last
 """
 from __future__ import annotations
 
-from collections.abc import Callable
 from typing import Protocol
 
 from c4drake.search.levels import SOLVE_EMPTY, TRAP_DEPTH
@@ -54,11 +53,17 @@ def hardest_moves(s: Searcher, pos: Position, counter: ReplyCounter | None = Non
         return list(pos.legal)
     moves = [c for c in pos.legal if not s.ends_game(pos, c)]  # in a lost position, a loss on the spot
 
-    def best_by(replies: Callable[[int], list[int] | None]) -> list[int] | None:
+    def most_missed(traps: bool) -> list[int] | None:
+        """The moves whose natural replies (``traps``) or all replies miss the win most often;
+        [] where none misses it, None if the deadline came first."""
         shares: dict[int, float] = {}
         for c in moves:
-            chosen = replies(c)
-            counted = None if chosen is None else counter.winning_replies(pos, c, chosen)
+            replies = None  # all of them
+            if traps:
+                replies = natural_replies(s, pos, c)
+                if replies is None:
+                    return None
+            counted = counter.winning_replies(pos, c, replies)
             if counted is None:
                 return None
             wins, count = counted
@@ -66,8 +71,8 @@ def hardest_moves(s: Searcher, pos: Position, counter: ReplyCounter | None = Non
         top = max(shares.values(), default=0.0)
         return [c for c in moves if shares[c] == top] if top > 0 else []
 
-    for replies in (lambda c: natural_replies(s, pos, c), lambda c: pos.played(c, s.rules.rows).legal):
-        found = best_by(replies)
+    for traps in (True, False):
+        found = most_missed(traps)
         if found is None:
             return list(pos.legal)
         if found:

@@ -6,7 +6,7 @@ import time
 
 import pytest
 
-from c4drake.game.board import RED, YELLOW, Board
+from c4drake.game.board import Board
 from c4drake.game.rules import standard
 from c4drake.search import lost
 from c4drake.search.engine import Engine
@@ -22,7 +22,7 @@ def classic() -> Engine:
 
 def _position(engine: Engine, moves: str):
     board = Board.from_moves(moves)
-    return engine.search.position(board, YELLOW if len(moves) % 2 == 0 else RED)
+    return engine.search.position(board, board.to_move())
 
 
 @pytest.mark.parametrize("played", [14, 20])
