@@ -22,12 +22,13 @@ import numpy as np
 from c4drake.game.board import Board
 from c4drake.game.match import Chooser
 from c4drake.game.rules import RuleSet
-from c4drake.search import explain, lost, take_even
+from c4drake.search import explain, take_even, traps
 from c4drake.search.analysis import Analysis, analyze
 from c4drake.search.book import OpeningBook, default_book
 from c4drake.search.classic import ClassicProver, book_move, is_classic, shared_solver
 from c4drake.search.delayed import DelayedTakeEven
 from c4drake.search.levels import (
+    DRAW_TRAP_SHARE,
     FIXED_DEPTH,
     LOST_COUNT_SHARE,
     PAPER_WEIGHTS,
@@ -168,8 +169,10 @@ class Engine:
         """Levels 5 and perfect: a win/draw/loss solve, then a checked deepening.
 
         A proven win or draw is kept with a move that keeps it (any such move
-        does: the game is finite). In a proven loss the move that gives a weaker
-        opponent the most chances to go wrong is played (:meth:`_lost`).
+        does: the game is finite); at ``plan.draw_traps`` a drawn one with a move
+        that also sets the opponent a trap, where one is found
+        (:func:`c4drake.search.traps.drawing_trap`). In a proven loss the move
+        that gives a weaker opponent the most chances to go wrong is played (:meth:`_lost`).
         Where the solve does not finish (and from the start with over
         ``SOLVE_EMPTY`` empty cells, where it rarely would) the deepening's move
         is played unless it is proven to lose (:meth:`_guarded`). The two levels
@@ -217,22 +220,27 @@ class Engine:
             if best:
                 return self._scored(pos, _pick(rng, best) if rng is not None else best[0], score, True, empty, t0,
                                     best)
+        if wdl.value == 0 and plan.draw_traps:
+            s.resume(deadline)
+            now = time.perf_counter()
+            column = traps.drawing_trap(s, pos, prover, now + DRAW_TRAP_SHARE * (deadline - now))
+            wdl = Solved(0, column) if column is not None else wdl
         if wdl.value >= 0:
             return _proven(empty, wdl, s.nodes, t0)
         return self._lost(pos, t0, prover)
 
-    def _lost(self, pos: Position, t0: float, counter: lost.ReplyCounter | None = None,
+    def _lost(self, pos: Position, t0: float, counter: traps.ReplyCounter | None = None,
               deepened: Deepening | None = None) -> Choice:
         """The move in a proven loss that gives a weaker opponent the most chances to go wrong:
         of those that set it a trap, else of those that leave it the largest share of replies that
-        do not win (:mod:`c4drake.search.lost`, answered by ``counter``: the classic solver where it
+        do not win (:mod:`c4drake.search.traps`, answered by ``counter``: the classic solver where it
         helps), the deepening's over the rest of the limit, which puts the loss furthest off.
         Where the counts single out no move, ``deepened``, a deepening over every move already
         made, is played if given."""
         s = self.search
         now = time.perf_counter()
         s.resume(now + LOST_COUNT_SHARE * (s.deadline - now))
-        moves = lost.hardest_moves(s, pos, counter)
+        moves = traps.hardest_moves(s, pos, counter)
         s.resume(s.deadline)
         found = deepened if deepened is not None and len(moves) == len(pos.legal) else s.deepen(pos, s.cells, moves)
         choice = self._from_deepening(pos, found, t0)

@@ -28,7 +28,7 @@ engine (:mod:`c4drake.search.engine`) carries out:
   nodes). Then a win/draw/loss solve on half the limit (a proven
   win or draw is kept, and the rest of the limit finds the fastest win). In
   a lost position with at most ``SOLVE_EMPTY`` empty cells it sets the
-  opponent traps (:mod:`c4drake.search.lost`): it asks, for each move,
+  opponent traps (:mod:`c4drake.search.traps`): it asks, for each move,
   whether the replies a ``TRAP_DEPTH``-ply look ahead likes best still win,
   and where no move sets a trap, how many of all replies still win
   (``LOST_COUNT_SHARE`` of the time left; in the classic game the classic
@@ -115,6 +115,9 @@ class Strong:
     # faster: with 70% `perfect` lost 1 classic game in 500 to `paper`, as yellow after "66", a
     # won opening for yellow by the book); None: no classic help
     classic_deepen_share: float | None = None
+    # in a proven draw, the rest of the limit looks for a move that keeps it and sets the opponent
+    # a trap (traps.drawing_trap); without, the first move the solve found to keep it is played
+    draw_traps: bool = False
 
     @property
     def classic(self) -> bool:
@@ -125,7 +128,8 @@ class Strong:
 FIXED_DEPTH: dict[Level, FixedDepth] = {
     "paper": FixedDepth(2, paper=True), 1: FixedDepth(1, 80.0, 0.30), 2: FixedDepth(2, 30.0, 0.10),
     3: FixedDepth(4, 4.0), 4: FixedDepth(8)}
-STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7), "perfect": Strong(0.5, 0.7, classic_deepen_share=0.4)}
+STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7),
+                               "perfect": Strong(0.5, 0.7, classic_deepen_share=0.4, draw_traps=True)}
 SOLVE_EMPTY = 34  # the root solve is tried with at most this many empty cells: with more it rarely finishes
 TAKE_EVEN_CHECK_SHARE = 0.5  # of what is left for the check that a move loses, for delayed take-even first
 TAKE_EVEN_MOVE_SHARE = 0.3  # of a move's limit, for delayed take-even's proof of the position
@@ -134,8 +138,9 @@ THREAT_SHARE = 0.1  # of the limit, for the search for a forced win by threats (
 SCAN_SHARE = 0.2  # of the limit, for proving each move a win in turn before the root solve (Searcher.win_scan)
 REDEEPEN_SHARE = 0.4  # after a refuted move, the share of the time left for deepening over the moves left
 LOST_COUNT_SHARE = 0.6  # in a proven loss, of the time left, for counting each move's winning replies
+DRAW_TRAP_SHARE = 0.7  # in a proven draw, of the time left, for finding traps (the rest proves one keeps the draw)
 # in a proven loss, how far the opponent is taken to look ahead when the robot sets it traps: two
-# plies, as the paper's robot and, roughly, a casual player (lost.natural_replies)
+# plies, as the paper's robot and, roughly, a casual player (traps.natural_replies)
 TRAP_DEPTH = 2
 
 

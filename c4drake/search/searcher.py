@@ -262,7 +262,7 @@ class Searcher:
                         replies: list[int] | None = None) -> tuple[int, int] | None:
         """After ``column`` (which must not end the game), how many of the opponent's
         ``replies`` (default: all it has) are proved to win for it, of how many; None if the
-        deadline came first (:mod:`c4drake.search.lost` plays lost positions by them)."""
+        deadline came first (:mod:`c4drake.search.traps` plays lost positions by them)."""
         after = pos.played(column, self.rules.rows)
         replies = after.legal if replies is None else replies
         wins = 0

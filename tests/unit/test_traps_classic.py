@@ -8,7 +8,7 @@ import pytest
 
 from c4drake.game.board import Board
 from c4drake.game.rules import standard
-from c4drake.search import lost
+from c4drake.search import traps
 from c4drake.search.engine import Engine
 
 # a game `perfect` lost to `paper` as yellow after the opening "02" (lost for yellow by the book)
@@ -40,12 +40,12 @@ def test_a_lost_classic_position_sets_the_opponent_a_trap_where_there_is_one(cla
     all keep it. `perfect` had played 1 here, after which all seven of red's replies win."""
     pos = _position(classic, LOST_GAME[:8])
     classic.search.start(120.0)
-    natural = {c: lost.natural_replies(classic.search, pos, c) for c in pos.legal}
+    natural = {c: traps.natural_replies(classic.search, pos, c) for c in pos.legal}
     kept = {c: classic.classic.winning_replies(pos, c, natural[c]) for c in pos.legal}
     assert natural[0] == [0] and kept[0] == (0, 1), kept
     assert all(wins == count for c, (wins, count) in kept.items() if c != 0), kept
     assert classic.classic.winning_replies(pos, 1) == (7, 7)
-    assert lost.hardest_moves(classic.search, pos, classic.classic) == [0]
+    assert traps.hardest_moves(classic.search, pos, classic.classic) == [0]
 
 
 def test_without_a_trap_the_move_leaves_the_fewest_winning_replies(classic):
@@ -54,11 +54,11 @@ def test_without_a_trap_the_move_leaves_the_fewest_winning_replies(classic):
     pos = _position(classic, LOST_GAME[:10])
     classic.search.start(120.0)
     for c in pos.legal:
-        natural = lost.natural_replies(classic.search, pos, c)
+        natural = traps.natural_replies(classic.search, pos, c)
         assert classic.classic.winning_replies(pos, c, natural) == (len(natural), len(natural)), c
     counts = {c: classic.classic.winning_replies(pos, c) for c in pos.legal}
     assert counts[4] == (1, 7) and all(wins >= 5 for c, (wins, _) in counts.items() if c != 4), counts
-    assert lost.hardest_moves(classic.search, pos, classic.classic) == [4]
+    assert traps.hardest_moves(classic.search, pos, classic.classic) == [4]
 
 
 def test_the_counts_stop_at_the_deadline(classic):
@@ -67,4 +67,4 @@ def test_the_counts_stop_at_the_deadline(classic):
     classic.search.start(60.0)
     classic.search.resume(time.perf_counter() + 0.001)  # a count here takes a good part of a second
     assert classic.classic.winning_replies(pos, 3) is None
-    assert lost.hardest_moves(classic.search, pos, classic.classic) == pos.legal
+    assert traps.hardest_moves(classic.search, pos, classic.classic) == pos.legal

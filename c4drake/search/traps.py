@@ -1,4 +1,4 @@
-"""What to play in a proven loss: the move that asks the most of the opponent.
+"""Playing for the opponent's mistakes: in a proven loss, and in a proven draw.
 
 Against perfect play every move of a lost position loses, but a weaker
 opponent may still go wrong, and the move decides how often it can. Playing
@@ -15,9 +15,17 @@ after which the replies that model likes best do not keep the win (traps),
 then, where there is none, the moves that leave the largest share of all
 replies not winning; the deepening picks among them the one that loses last
 (:meth:`c4drake.search.engine.Engine._lost`).
+
+A proven draw is the same question turned round: any move that keeps the
+draw is as good as another against perfect play, but on five in a row a
+quarter of `perfect`'s games against `paper` were drawn from a position it
+had proved drawn ten moves before the end, playing whichever drawing move
+the solve found first. :func:`drawing_trap` looks for a move that keeps the
+draw and after which the replies the same model likes best lose.
 """
 from __future__ import annotations
 
+import time
 from typing import Protocol
 
 from c4drake.search.levels import SOLVE_EMPTY, TRAP_DEPTH
@@ -30,6 +38,12 @@ class ReplyCounter(Protocol):
 
     def winning_replies(self, pos: Position, column: int,
                         replies: list[int] | None = None) -> tuple[int, int] | None: ...
+
+
+class LossChecker(Protocol):
+    """What proves a move loses: the general search, or the classic solver in the classic game."""
+
+    def loses(self, pos: Position, column: int) -> bool | None: ...
 
 
 def natural_replies(s: Searcher, pos: Position, column: int) -> list[int] | None:
@@ -78,3 +92,40 @@ def hardest_moves(s: Searcher, pos: Position, counter: ReplyCounter | None = Non
         if found:
             return found
     return list(pos.legal)
+
+
+def drawing_trap(s: Searcher, pos: Position, checker: LossChecker | None = None,
+                 until: float | None = None) -> int | None:
+    """In a proven draw, a move that keeps it and after which the most of the opponent's
+    natural replies lose (proved by ``checker``, ``s`` by default); None where no move's
+    natural replies were proved to lose, or no such move was proved to keep the draw.
+
+    Until ``until`` (default: the phase's deadline) each move in turn gets an equal share
+    of the time left to have its natural replies proved losing (what a quick one leaves
+    over goes to those after it, as in :meth:`Searcher.win_scan`); the time after it, to
+    the phase's deadline, goes to proving that the best of them keeps the draw."""
+    checker = s if checker is None else checker
+    end = s.phase_deadline
+    until = end if until is None else min(until, end)
+    moves = [c for c in pos.legal if not s.ends_game(pos, c)]
+    shares: dict[int, float] = {}
+    for i, c in enumerate(moves):
+        now = time.perf_counter()
+        if now >= until:
+            break
+        s.resume(now + (until - now) / (len(moves) - i))
+        replies = natural_replies(s, pos, c)
+        if not replies:
+            continue
+        after = pos.played(c, s.rules.rows)
+        losing = [r for r in replies if checker.loses(after, r)]  # a check cut short proves nothing
+        if losing:
+            shares[c] = len(losing) / len(replies)
+    s.resume(end)
+    for c in sorted(shares, key=lambda c: -shares[c]):
+        loses = checker.loses(pos, c)
+        if loses is None:
+            return None
+        if not loses:
+            return c
+    return None
