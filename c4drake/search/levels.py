@@ -26,7 +26,10 @@ engine (:mod:`c4drake.search.engine`) carries out:
   (:meth:`c4drake.search.searcher.Searcher.win_scan`: the root solve can spend
   all its time on a hard first move while a later one wins in a few thousand
   nodes). Then a win/draw/loss solve on half the limit (a proven
-  win or draw is kept, and the rest of the limit finds the fastest win). In
+  win or draw is kept, and the rest of the limit finds the fastest win, or
+  in a draw, on ``DRAW_TRAP_SHARE`` of it, a drawing move after which the
+  replies a ``TRAP_DEPTH``-ply look ahead likes best lose:
+  :func:`c4drake.search.traps.drawing_trap`). In
   a lost position with at most ``SOLVE_EMPTY`` empty cells it sets the
   opponent traps (:mod:`c4drake.search.traps`): it asks, for each move,
   whether the replies a ``TRAP_DEPTH``-ply look ahead likes best still win,
@@ -54,7 +57,8 @@ engine (:mod:`c4drake.search.engine`) carries out:
   the second player's wins that the search cannot see: on "own, other, other,
   own in a row" red's only winning move after "4613060" in a twentieth of a
   second, where `perfect` had played a losing one.
-  Level 5 does the same without the book and the classic solver.
+  Level 5 does the same without the book, the classic solver and the traps
+  in a proven draw.
 
 Every choice says what was proved about it (``Choice.proof``: a win, a
 draw, a loss, "no loss" -- the move was proved not to lose -- or nothing,
