@@ -229,7 +229,7 @@ class Engine:
             return _proven(empty, wdl, s.nodes, t0)
         return self._lost(pos, t0, prover)
 
-    def _lost(self, pos: Position, t0: float, counter: traps.ReplyCounter | None = None,
+    def _lost(self, pos: Position, t0: float, counter: traps.Prover | None = None,
               deepened: Deepening | None = None) -> Choice:
         """The move in a proven loss that gives a weaker opponent the most chances to go wrong:
         of those that set it a trap, else of those that leave it the largest share of replies that

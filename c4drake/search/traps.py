@@ -32,16 +32,12 @@ from c4drake.search.levels import SOLVE_EMPTY, TRAP_DEPTH
 from c4drake.search.searcher import Position, Searcher
 
 
-class ReplyCounter(Protocol):
-    """What counts the opponent's winning replies: the general search, or the classic solver
+class Prover(Protocol):
+    """What proves the answers: the general search, or the classic solver
     (:class:`c4drake.search.classic.ClassicProver`), several times faster in the classic game."""
 
     def winning_replies(self, pos: Position, column: int,
                         replies: list[int] | None = None) -> tuple[int, int] | None: ...
-
-
-class LossChecker(Protocol):
-    """What proves a move loses: the general search, or the classic solver in the classic game."""
 
     def loses(self, pos: Position, column: int) -> bool | None: ...
 
@@ -57,7 +53,7 @@ def natural_replies(s: Searcher, pos: Position, column: int) -> list[int] | None
     return [r for r in after.legal if values[r] == top]
 
 
-def hardest_moves(s: Searcher, pos: Position, counter: ReplyCounter | None = None) -> list[int]:
+def hardest_moves(s: Searcher, pos: Position, counter: Prover | None = None) -> list[int]:
     """The moves that set the opponent a trap, else those after which the largest share of
     its replies do not win, as far as the phase's time allows ``counter`` (``s`` by default)
     to count them; every legal move where none does, or not all were counted (with over
@@ -94,7 +90,7 @@ def hardest_moves(s: Searcher, pos: Position, counter: ReplyCounter | None = Non
     return list(pos.legal)
 
 
-def drawing_trap(s: Searcher, pos: Position, checker: LossChecker | None = None,
+def drawing_trap(s: Searcher, pos: Position, checker: Prover | None = None,
                  until: float | None = None) -> int | None:
     """In a proven draw, a move that keeps it and after which the most of the opponent's
     natural replies lose (proved by ``checker``, ``s`` by default); None where no move's
