@@ -2,6 +2,8 @@
 reference search) and the replies a two-ply look ahead likes best lose after it."""
 from __future__ import annotations
 
+import time
+
 import pytest
 
 from c4drake.game.board import Board, other
@@ -79,3 +81,16 @@ def test_perfect_sets_the_trap_in_a_proven_draw_and_level_5_keeps_the_draw():
     assert (perfect.column, perfect.proof) == (1, "draw")
     level_5 = Engine(rules).choose(board, player, level=5, time_limit=2.0)
     assert level_5.proof == "draw" and level_5.column in shares
+
+
+def test_out_of_time_the_search_for_a_trap_gives_no_move_rather_than_an_unproved_one():
+    rules = variant("standard", 5, 4)
+    board = Board.from_moves("123222", rules.rows, rules.columns)
+    engine = Engine(rules)
+    s = engine.search
+    pos = s.position(board, board.to_move())
+    s.start(60.0)
+    s.resume(time.perf_counter())  # the phase is over before it starts
+    assert traps.drawing_trap(s, pos) is None
+    s.resume(time.perf_counter() + 60.0)
+    assert traps.drawing_trap(s, pos) == 1
