@@ -10,6 +10,7 @@ the node count covers them all.
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
@@ -62,6 +63,18 @@ def _every(words: Any, pure: bool) -> Any:
     """Indices that reach every word of one of the kernel's arrays: one by one in the
     pure back end's lists, one slice of a numpy array."""
     return range(len(words)) if pure else (slice(None),)
+
+
+def in_turn(s: Searcher, moves: list[int], until: float) -> Iterator[int]:
+    """Each of ``moves`` in turn, its phase of the search ``s`` given an equal share of the
+    time left until ``until`` (what a quick one leaves over goes to those after it); the
+    moves left when ``until`` comes are not given."""
+    for i, c in enumerate(moves):
+        now = time.perf_counter()
+        if now >= until:
+            return
+        s.resume(now + (until - now) / (len(moves) - i))
+        yield c
 
 
 class Searcher:
@@ -287,12 +300,7 @@ class Searcher:
         The root solve can sink its whole limit into the first hard move while a later one
         wins in a few thousand nodes; sharing the time finds that one (the table keeps what
         the others learnt for the searches after)."""
-        moves = pos.legal
-        for i, c in enumerate(moves):
-            now = time.perf_counter()
-            if now >= until:
-                break
-            self.resume(now + (until - now) / (len(moves) - i))
+        for c in in_turn(self, pos.legal, until):
             v = self.move_value(pos, c, EXACT_DEPTH, 0, 1)
             if not self.aborted() and v > 0:
                 return c

@@ -25,11 +25,10 @@ draw and after which the replies the same model likes best lose.
 """
 from __future__ import annotations
 
-import time
 from typing import Protocol
 
 from c4drake.search.levels import SOLVE_EMPTY, TRAP_DEPTH
-from c4drake.search.searcher import Position, Searcher
+from c4drake.search.searcher import Position, Searcher, in_turn
 
 
 class Prover(Protocol):
@@ -98,18 +97,14 @@ def drawing_trap(s: Searcher, pos: Position, checker: Prover | None = None,
 
     Until ``until`` (default: the phase's deadline) each move in turn gets an equal share
     of the time left to have its natural replies proved losing (what a quick one leaves
-    over goes to those after it, as in :meth:`Searcher.win_scan`); the time after it, to
+    over goes to those after it: :func:`c4drake.search.searcher.in_turn`); the time after it, to
     the phase's deadline, goes to proving that the best of them keeps the draw."""
     checker = s if checker is None else checker
     end = s.phase_deadline
     until = end if until is None else min(until, end)
     moves = [c for c in pos.legal if not s.ends_game(pos, c)]
     shares: dict[int, float] = {}
-    for i, c in enumerate(moves):
-        now = time.perf_counter()
-        if now >= until:
-            break
-        s.resume(now + (until - now) / (len(moves) - i))
+    for c in in_turn(s, moves, until):
         replies = natural_replies(s, pos, c)
         if not replies:
             continue
