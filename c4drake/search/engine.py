@@ -229,18 +229,18 @@ class Engine:
             return _proven(empty, wdl, s.nodes, t0)
         return self._lost(pos, t0, prover)
 
-    def _lost(self, pos: Position, t0: float, counter: traps.Prover | None = None,
+    def _lost(self, pos: Position, t0: float, prover: traps.Prover | None = None,
               deepened: Deepening | None = None) -> Choice:
         """The move in a proven loss that gives a weaker opponent the most chances to go wrong:
         of those that set it a trap, else of those that leave it the largest share of replies that
-        do not win (:mod:`c4drake.search.traps`, answered by ``counter``: the classic solver where it
+        do not win (:mod:`c4drake.search.traps`, answered by ``prover``: the classic solver where it
         helps), the deepening's over the rest of the limit, which puts the loss furthest off.
         Where the counts single out no move, ``deepened``, a deepening over every move already
         made, is played if given."""
         s = self.search
         now = time.perf_counter()
         s.resume(now + LOST_COUNT_SHARE * (s.deadline - now))
-        moves = traps.hardest_moves(s, pos, counter)
+        moves = traps.hardest_moves(s, pos, prover)
         s.resume(s.deadline)
         found = deepened if deepened is not None and len(moves) == len(pos.legal) else s.deepen(pos, s.cells, moves)
         choice = self._from_deepening(pos, found, t0)

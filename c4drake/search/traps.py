@@ -52,12 +52,12 @@ def natural_replies(s: Searcher, pos: Position, column: int) -> list[int] | None
     return [r for r in after.legal if values[r] == top]
 
 
-def hardest_moves(s: Searcher, pos: Position, counter: Prover | None = None) -> list[int]:
+def hardest_moves(s: Searcher, pos: Position, prover: Prover | None = None) -> list[int]:
     """The moves that set the opponent a trap, else those after which the largest share of
-    its replies do not win, as far as the phase's time allows ``counter`` (``s`` by default)
+    its replies do not win, as far as the phase's time allows ``prover`` (``s`` by default)
     to count them; every legal move where none does, or not all were counted (with over
     ``SOLVE_EMPTY`` empty cells they are not tried: the counts would not finish)."""
-    counter = s if counter is None else counter
+    prover = s if prover is None else prover
     if s.cells - pos.chips > SOLVE_EMPTY:
         return list(pos.legal)
     moves = [c for c in pos.legal if not s.ends_game(pos, c)]  # in a lost position, a loss on the spot
@@ -72,7 +72,7 @@ def hardest_moves(s: Searcher, pos: Position, counter: Prover | None = None) -> 
                 replies = natural_replies(s, pos, c)
                 if replies is None:
                     return None
-            counted = counter.winning_replies(pos, c, replies)
+            counted = prover.winning_replies(pos, c, replies)
             if counted is None:
                 return None
             wins, count = counted
@@ -89,17 +89,17 @@ def hardest_moves(s: Searcher, pos: Position, counter: Prover | None = None) -> 
     return list(pos.legal)
 
 
-def drawing_trap(s: Searcher, pos: Position, checker: Prover | None = None,
+def drawing_trap(s: Searcher, pos: Position, prover: Prover | None = None,
                  until: float | None = None) -> int | None:
     """In a proven draw, a move that keeps it and after which the most of the opponent's
-    natural replies lose (proved by ``checker``, ``s`` by default); None where no move's
+    natural replies lose (proved by ``prover``, ``s`` by default); None where no move's
     natural replies were proved to lose, or no such move was proved to keep the draw.
 
     Until ``until`` (default: the phase's deadline) each move in turn gets an equal share
     of the time left to have its natural replies proved losing (what a quick one leaves
     over goes to those after it: :func:`c4drake.search.searcher.in_turn`); the time after it, to
     the phase's deadline, goes to proving that the best of them keeps the draw."""
-    checker = s if checker is None else checker
+    prover = s if prover is None else prover
     end = s.phase_deadline
     until = end if until is None else min(until, end)
     moves = [c for c in pos.legal if not s.ends_game(pos, c)]
@@ -109,12 +109,12 @@ def drawing_trap(s: Searcher, pos: Position, checker: Prover | None = None,
         if not replies:
             continue
         after = pos.played(c, s.rules.rows)
-        losing = [r for r in replies if checker.loses(after, r)]  # a check cut short proves nothing
+        losing = [r for r in replies if prover.loses(after, r)]  # a check cut short proves nothing
         if losing:
             shares[c] = len(losing) / len(replies)
     s.resume(end)
     for c in sorted(shares, key=lambda c: -shares[c]):
-        loses = checker.loses(pos, c)
+        loses = prover.loses(pos, c)
         if loses is None:
             return None
         if not loses:
