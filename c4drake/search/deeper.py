@@ -9,7 +9,10 @@ yellow's 4 red is proved lost in under 5 s; after "01" every red reply to
 yellow's 1 is proved within 13 s. So where the root's proof fails, the
 positions one move on are proved, each on a short slice, then those two moves
 on on a longer one; a position's value is the best of its moves' (the winner
-needs one move proved, the loser every one).
+needs one move proved, the loser every one). The engine's own choice is the
+likeliest winning move, and the one move a won position needs: its slice is
+``FIRST_FACTOR`` times as long (after "25" yellow's 2, the engine's choice,
+takes 9.7 s to prove won, past the 5 s every move gets).
 """
 from __future__ import annotations
 
@@ -20,13 +23,15 @@ from c4drake.search.engine import Engine
 
 ROOT_SHARE = 0.2  # of the limit, for the proof of the position itself
 LEAF_LIMITS = (5.0, 15.0)  # seconds at most for the proof of one position one, then two moves on
+FIRST_FACTOR = 3.0  # how much longer the proof of the engine's own choice, the last move before it, is
 
 
 def prove_deeper(engine: Engine, board: Board, player: int, time_limit: float) -> int | None:
     """The value (+1 win, 0 draw, -1 loss) of ``board`` for ``player`` to move, proved by
     :meth:`Engine.prove` at the root on ``ROOT_SHARE`` of the limit, else from the values of
     the positions one and then two moves on (``LEAF_LIMITS``); None if the proofs did not
-    settle it by ``time_limit``. The engine's own choice is proved first: it is the likeliest win."""
+    settle it by ``time_limit``. The engine's own choice is proved first, and on a longer
+    slice: it is the likeliest win."""
     deadline = time.perf_counter() + time_limit
     proved = engine.prove(board, player, ROOT_SHARE * time_limit)
     if proved is not None:
@@ -67,7 +72,8 @@ def _from_moves(engine: Engine, board: Board, player: int, plies: int, deadline:
         if outcome is not None:
             value: int | None = 0 if outcome == 0 else (1 if outcome == player else -1)  # the winner, or 0: a draw
         else:
-            reply = _value(engine, board, other(player), plies - 1, deadline, leaf, known)
+            slice_ = leaf * FIRST_FACTOR if plies == 1 and column == first.column else leaf
+            reply = _value(engine, board, other(player), plies - 1, deadline, slice_, known)
             value = None if reply is None else -reply
         board.undo()
         if value == 1:
