@@ -57,7 +57,7 @@ def analyze(s: Searcher, delayed: DelayedTakeEven | None, board: Board, player: 
     # the plies are out of reach; the value alone may not be: take-even's proof, a forced
     # win by threats beyond any full-width search, or the win/draw/loss solve (the table
     # keeps what the bisection found)
-    by_take_even = delayed.solve(board, player, t0 + 0.8 * time_limit) if delayed is not None else None
+    by_take_even = delayed.solve(board, player, t0 + 0.8 * time_limit, replies=True) if delayed is not None else None
     if by_take_even is not None:
         return proved(by_take_even.value, [by_take_even.column])
     s.resume(t0 + 0.85 * time_limit)

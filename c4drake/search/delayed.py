@@ -118,12 +118,16 @@ class DelayedTakeEven:
         return None
 
     def solve(self, board: Board, to_move: int, deadline: float, losses: bool = True,
-              free_first: bool = False) -> Solved | None:
+              free_first: bool = False, replies: bool = False) -> Solved | None:
         """The position's value for ``to_move`` where plain take-even (:func:`take_even.solve`)
         or, by ``deadline``, delayed take-even proves it: a loss (the first column is named),
         or a win with the column that reaches it (``losses`` False: only wins are looked for,
         as when refuting the move before; ``free_first``: the winning move itself spends no
-        free move, so that the reply to a move checked is any column, with ``FREE_MOVES`` after it)."""
+        free move, so that the reply to a move checked is any column, with ``FREE_MOVES`` after it).
+        ``replies``: a loss is also proved where every move is refuted (:meth:`refutes`), which
+        gives the winner's first answer for free: under a diagonal of three for yellow, red after
+        "122" is proved lost so in 2.8 s, where no proof with the free moves counted from the
+        position itself finishes in 20 s. Proofs want it; in play each move is checked in turn."""
         plain = take_even.solve(self.rules, board, to_move)
         if plain is not None:
             return plain
@@ -151,6 +155,8 @@ class DelayedTakeEven:
                     return None
                 if won:
                     return Solved(1, column)
+        if losses and replies and all(self.refutes(board, to_move, c, deadline) for c in board.legal_moves()):
+            return Solved(-1, board.legal_moves()[0])
         return None
 
     def refutes(self, board: Board, player: int, column: int, until: float) -> bool:
@@ -163,7 +169,8 @@ class DelayedTakeEven:
         against the free move, nothing refutes it."""
         after = board.copy()
         after.drop(column, player)
-        if self.rules.outcome_after_move(after) is not None:
-            return False
+        outcome = self.rules.outcome_after_move(after)
+        if outcome is not None:  # the move ends the game: refuted where it loses on the spot
+            return outcome == other(player)
         proved = self.solve(after, other(player), until, losses=False, free_first=True)
         return proved is not None and proved.value == 1

@@ -318,8 +318,9 @@ class Engine:
         """The value of the position for ``player`` to move and a column that keeps it, by the
         strongest proof the engine has: the opening book and the classic solver in the classic
         game; in games of take-even's kind, the second player's take-even strategy, plain and
-        delayed (:mod:`c4drake.search.take_even`, :mod:`c4drake.search.delayed`), on
-        ``TAKE_EVEN_SHARE`` of the limit, which proves misère positions from the first moves;
+        delayed (:mod:`c4drake.search.take_even`, :mod:`c4drake.search.delayed`, a loss also
+        where it refutes every move), on ``TAKE_EVEN_SHARE`` of the limit, which proves misère
+        positions from the first moves;
         else a forced win by threats, then the win/draw/loss solve; None if none finished
         in ``time_limit`` (benches and `c4drake match` count forced losses by it)."""
         s = self.search
@@ -331,7 +332,7 @@ class Engine:
                 return entry
         if self.classic is not None:
             return self.classic.solve_wdl(pos)
-        by_take_even = self.delayed.solve(board, player, t0 + TAKE_EVEN_SHARE * time_limit) \
+        by_take_even = self.delayed.solve(board, player, t0 + TAKE_EVEN_SHARE * time_limit, replies=True) \
             if self.delayed is not None else None
         if by_take_even is not None:
             return by_take_even

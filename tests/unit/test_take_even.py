@@ -165,6 +165,9 @@ def test_a_move_delayed_take_even_refutes_loses() -> None:
                 refuted += 1
                 after = board.copy()
                 after.drop(column, player)
+                if rules.outcome_after_move(after) is not None:  # the move loses on the spot
+                    assert rules.outcome_after_move(after) == other(player), (board.to_text(), column)
+                    continue
                 assert reference_solve(rules, after, other(player))[0] == 1, (board.to_text(), column)
                 proved = delayed(rules).solve(after, other(player), time.perf_counter() + 10, losses=False)
                 beyond += proved is None
@@ -174,6 +177,26 @@ def test_a_move_delayed_take_even_refutes_loses() -> None:
     assert delayed(yrry).refutes(board, YELLOW, 0, time.perf_counter() + 30)
     board.drop(0, YELLOW)
     assert delayed(yrry).solve(board, RED, time.perf_counter() + 30) is None
+
+
+def test_a_position_whose_every_move_is_refuted_is_lost() -> None:
+    """With ``replies`` a loss is also proved where every move is refuted: each such loss is
+    minimax's, and it proves what the proof with the free moves counted from the position
+    cannot (red after "122" under a diagonal of three for yellow, from a lost match)."""
+    lost = 0
+    for name, rows, columns, empty, count in (("misere", 4, 5, 14, 40), ("between", 4, 5, 14, 40)):
+        rules = variant(name, rows, columns)
+        for board, player in take_even_games(rules, count, empty, seed=rows + columns * len(name)):
+            proved = delayed(rules).solve(board, player, time.perf_counter() + 10, replies=True)
+            if proved is not None and proved.value == -1:
+                lost += 1
+                assert reference_solve(rules, board, player)[0] == -1, board.to_text()
+    assert lost >= 10, lost
+    diagonal = RuleSet([Condition("y-diag3", ((0, 0, "own"), (1, 1, "own"), (2, 2, "own")), "any", (YELLOW,))])
+    board = Board.from_moves("122")
+    assert delayed(diagonal).solve(board, RED, time.perf_counter() + 30) is None
+    proved = delayed(diagonal).solve(board, RED, time.perf_counter() + 30, replies=True)
+    assert proved is not None and proved.value == -1
 
 
 def test_delayed_take_even_proves_misere_after_two_chips_in_two_columns() -> None:
