@@ -194,15 +194,15 @@ class Engine:
             if entry is not None:
                 return _proven(empty, entry, 0, t0)
         prover = self.classic if plan.classic and self.classic is not None else s
-        deepen_share = plan.deepen_share if prover is s else plan.classic_deepen_share
+        shares = plan.shares if prover is s or plan.classic_shares is None else plan.classic_shares
         if prover is s:  # a forced win by threats is proved long before the solve could see it
             s.resume(t0 + THREAT_SHARE * (deadline - t0))
             column = s.threat_win(pos)
             if column is not None:
                 return _proven(empty, Solved(1, column), s.nodes, t0)
         if empty > SOLVE_EMPTY:
-            return self._guarded(pos, t0, deepen_share, prover, refutes)
-        solve_end = t0 + plan.solve_share * (deadline - t0)
+            return self._guarded(pos, t0, shares.deepen, prover, refutes)
+        solve_end = t0 + shares.solve * (deadline - t0)
         wdl = None
         if prover is s:  # a move that wins in few nodes, which the root solve may not reach in time
             column = s.win_scan(pos, min(time.perf_counter() + SCAN_SHARE * (deadline - t0), solve_end))
@@ -211,7 +211,7 @@ class Engine:
             s.resume(solve_end)
             wdl = prover.solve_wdl(pos)
         if wdl is None:
-            return self._guarded(pos, t0, deepen_share, prover, refutes)
+            return self._guarded(pos, t0, shares.deepen, prover, refutes)
         if wdl.value == 1:
             # the rest of the limit looks for the fastest win, so the robot does not dawdle
             s.resume(deadline)

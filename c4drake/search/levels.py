@@ -25,7 +25,7 @@ engine (:mod:`c4drake.search.engine`) carries out:
   in turn gets an equal share of ``SCAN_SHARE`` of the limit to be proved a win
   (:meth:`c4drake.search.searcher.Searcher.win_scan`: the root solve can spend
   all its time on a hard first move while a later one wins in a few thousand
-  nodes). Then a win/draw/loss solve on half the limit (a proven
+  nodes). Then a win/draw/loss solve on 40% of the limit (half in the classic game; a proven
   win or draw is kept, and the rest of the limit finds the fastest win, or
   in a draw, on ``DRAW_TRAP_SHARE`` of it, a drawing move after which the
   replies a ``TRAP_DEPTH``-ply look ahead likes best lose:
@@ -40,7 +40,7 @@ engine (:mod:`c4drake.search.engine`) carries out:
   one that loses last. Where the solve does not finish (and from
   the start with more than ``SOLVE_EMPTY`` empty cells) it deepens on 70% of
   what is left (40% in the classic game, whose solver checks faster: see
-  ``Strong.classic_deepen_share``), then
+  ``Strong.classic_shares``), then
   spends the rest trying to prove that the move found loses (in rules of
   take-even's kind outside the classic game, delayed take-even is asked
   first, on ``TAKE_EVEN_CHECK_SHARE`` of that time); a refuted move is
@@ -58,7 +58,7 @@ engine (:mod:`c4drake.search.engine`) carries out:
   own in a row" red's only winning move after "4613060" in a twentieth of a
   second, where `perfect` had played a losing one.
   Level 5 does the same without the book, the classic solver and the traps
-  in a proven draw.
+  in a proven draw: outside the classic game `perfect` is level 5 and those traps.
 
 Every choice says what was proved about it (``Choice.proof``: a win, a
 draw, a loss, "no loss" -- the move was proved not to lose -- or nothing,
@@ -110,15 +110,22 @@ class FixedDepth:
 
 
 @dataclass(frozen=True)
+class Shares:
+    """How a strong level splits its limit."""
+
+    solve: float  # of the limit, for the root win/draw/loss solve
+    deepen: float  # of what is left, for the deepening before the move it found is checked
+
+
+@dataclass(frozen=True)
 class Strong:
     """A level that solves what it can in its time limit and checks the move it plays."""
 
-    solve_share: float  # of the limit, for the root win/draw/loss solve
-    deepen_share: float  # of what is left, for the deepening before the move it found is checked
-    # deepen_share in the classic game, where the classic solver checks the move (several times
-    # faster: with 70% `perfect` lost 1 classic game in 500 to `paper`, as yellow after "66", a
-    # won opening for yellow by the book); None: no classic help
-    classic_deepen_share: float | None = None
+    shares: Shares
+    # the shares in the classic game, where the classic solver solves and checks (several times
+    # faster: with a deepening on 70% `perfect` lost 1 classic game in 500 to `paper`, as yellow
+    # after "66", a won opening for yellow by the book); None: no classic help
+    classic_shares: Shares | None = None
     # in a proven draw, the rest of the limit looks for a move that keeps it and sets the opponent
     # a trap (traps.drawing_trap); without, the first move the solve found to keep it is played
     draw_traps: bool = False
@@ -126,14 +133,18 @@ class Strong:
     @property
     def classic(self) -> bool:
         """In the classic game: the opening book's move, and the classic solver's proofs."""
-        return self.classic_deepen_share is not None
+        return self.classic_shares is not None
 
 
 FIXED_DEPTH: dict[Level, FixedDepth] = {
     "paper": FixedDepth(2, paper=True), 1: FixedDepth(1, 80.0, 0.30), 2: FixedDepth(2, 30.0, 0.10),
     3: FixedDepth(4, 4.0), 4: FixedDepth(8)}
-STRONG: dict[Level, Strong] = {5: Strong(0.4, 0.7),
-                               "perfect": Strong(0.5, 0.7, classic_deepen_share=0.4, draw_traps=True)}
+# perfect's root solve had half the limit everywhere; outside the classic game level 5's 40%
+# won more (five before draw traps: 74 wins in 100 against 78; house: 91 and 93 against 92
+# and 95), so there perfect is level 5 and the traps in proven draws
+STRONG: dict[Level, Strong] = {
+    5: Strong(Shares(0.4, 0.7)),
+    "perfect": Strong(Shares(0.4, 0.7), classic_shares=Shares(0.5, 0.4), draw_traps=True)}
 SOLVE_EMPTY = 34  # the root solve is tried with at most this many empty cells: with more it rarely finishes
 TAKE_EVEN_CHECK_SHARE = 0.5  # of what is left for the check that a move loses, for delayed take-even first
 TAKE_EVEN_MOVE_SHARE = 0.3  # of a move's limit, for delayed take-even's proof of the position
