@@ -397,6 +397,8 @@ def family_matches(names: list[str], levels: list[Level], games: int, limit: flo
     for (name, level, _), r in sorted(results.items(), key=lambda kv: str(kv[0])):
         for game in r.lost:
             print(f"  lost: {level} on {name} as {game}")
+        if r.learned:
+            print(f"  learned: {level} on {name}, {r.learned} moves proved to have lost")
     print(f"  ({time.perf_counter() - t0:.0f} s wall)")
 
 

@@ -9,6 +9,8 @@ an action or a handler that the phase table (`dialogue.phases`) names.
 """
 from __future__ import annotations
 
+import time
+
 from c4drake.game.board import NAME, RED, YELLOW, other
 from c4drake.game.words import read_number
 from c4drake.game_runner import seen_drop
@@ -24,6 +26,7 @@ from .words import I_START, RESIGN_WORDS, SURE_WORDS, WHY_WORDS, YOU_START, colo
 YOUR_MOVE = "Your move: which column?"
 LOOK_AGAIN_WORDS = {"again", "look", "look again", "try again"}
 NOWHERE_WORDS = {"none", "nowhere", "not on the board", "missed", "gone"}
+LEARN_MOVES = 5  # after a lost game, this many moves' time limits to find the moves that lost it
 
 
 # -- level and who starts -----------------------------------------------------------
@@ -64,7 +67,9 @@ def on_starter(d: Conversation, text: str) -> None:
 def start_game(d: Conversation, person: int) -> None:
     assert d.rules is not None
     d.body.clear_board()
-    d.game = Game(d.rules.new_board(), person, other(person), d.level, Engine(d.rules))
+    # the engine of the last game of these rules carries on: what it learned from losses stays
+    engine = d.game.engine if d.game is not None and d.game.engine.rules is d.rules else Engine(d.rules)
+    d.game = Game(d.rules.new_board(), person, other(person), d.level, engine)
     d.phase = Phase.MOVE
     d.robot(f"You play {NAME[person]}, I play {NAME[other(person)]}. The board is empty.")
     if person == YELLOW:
@@ -314,5 +319,15 @@ def chip_placed(d: Conversation, pending: Pending, column: int | None, told: boo
 
 
 def game_over(d: Conversation) -> None:
+    """Count the game; at a level that learns (`perfect`), after a loss, find which of the robot's
+    moves lost it (:mod:`c4drake.search.memory`), so that the person cannot win the same way twice."""
+    g = d.game
+    if g is not None and d.rules is not None and g.level in STRONG and STRONG[g.level].learns \
+            and d.rules.outcome_after_move(g.board) == g.person:
+        until = time.perf_counter() + LEARN_MOVES * d.settings.time_limit
+        learned = g.engine.memory.learn(d.rules, g.engine.loses, g.board, g.robot, until)
+        if learned:
+            d.robot(f"I see which of my moves lost this game ({learned}); I will not play them again "
+                    "in those positions.")
     d.games_played += 1
     d.begin(Phase.AGAIN)

@@ -5,11 +5,14 @@ yellow in games 0, 2, 4, ... and red in the others, each game from two
 opening moves drawn uniformly at random (from the seed), so that two
 deterministic levels do not replay one game. A lost game counts as *forced*
 when the engine proves that the position after the opening moves was already
-lost for A's side: no level could have saved it.
+lost for A's side: no level could have saved it. `perfect` learns from each
+game it loses (:mod:`c4drake.search.memory`): the moves proved to have lost it
+are not played again in those positions, so a win found against it is not repeated.
 """
 from __future__ import annotations
 
 import random
+import time
 from dataclasses import asdict, dataclass, field
 
 from c4drake.game.board import RED, YELLOW, Board, other
@@ -17,9 +20,10 @@ from c4drake.game.match import opening, play_game
 from c4drake.game.rules import RuleSet
 from c4drake.search.deeper import prove_deeper
 from c4drake.search.engine import Engine
-from c4drake.search.levels import Level
+from c4drake.search.levels import STRONG, Level
 
 OPENING_PLIES = 2
+LEARN_TIME = 60.0  # seconds, after a game `perfect` lost, to prove which of its moves lost it (memory)
 
 
 @dataclass
@@ -32,10 +36,12 @@ class MatchResult:
     games: int = 0
     forced: int = 0
     lost: list[str] = field(default_factory=list)  # "yellow: 3344..." per lost game, for reading
+    learned: int = 0  # A's moves proved, after its lost games, to have lost them (levels that learn)
 
     def to_json(self) -> dict[str, int]:
         d = asdict(self)
         d.pop("lost")
+        d.pop("learned")
         return d
 
 
@@ -75,10 +81,13 @@ def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, 
         else:
             result.losses += 1
             result.lost.append(f"{'yellow' if side_a == YELLOW else 'red'}: {played.moves}")
-            if len(played.moves) <= OPENING_PLIES:  # decided by the random opening itself
-                result.forced += 1
-                continue
             start = Board.from_moves(played.moves[:OPENING_PLIES], rules.rows, rules.columns)
-            if lost_from_the_start(engines["a"], start, side_a, prove_time):
+            # decided by the random opening itself, or lost from the position after it
+            if len(played.moves) <= OPENING_PLIES or lost_from_the_start(engines["a"], start, side_a, prove_time):
                 result.forced += 1
+        for side, key, level in ((side_a, "a", level_a), (other(side_a), "b", level_b)):
+            if played.outcome == other(side) and level in STRONG and STRONG[level].learns:
+                engine = engines[key]
+                learned = engine.memory.learn(rules, engine.loses, played.board, side, time.perf_counter() + LEARN_TIME)
+                result.learned += learned if key == "a" else 0
     return result

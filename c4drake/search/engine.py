@@ -47,6 +47,7 @@ from c4drake.search.levels import (
     UnknownLevel,
     parse_level,
 )
+from c4drake.search.memory import LossMemory
 from c4drake.search.results import Deepening, Solved
 from c4drake.search.searcher import INF, SCALE, EngineError, Position, Searcher
 from c4drake.search.tables import compile_rules
@@ -104,6 +105,7 @@ class Engine:
         self.book: OpeningBook | None = default_book() if classic else None
         self.classic: ClassicProver | None = (ClassicProver(shared_solver(), self.search)
                                               if classic and not self.compiled.pure else None)
+        self.memory = LossMemory()  # what the strong levels learned from lost games (matches teach it)
         self.search.warm_up()
         if self.delayed is not None:
             self.delayed.warm_up()
@@ -132,7 +134,9 @@ class Engine:
             refutes = functools.partial(delayed.refutes, board, player) if delayed is not None else None
             proved = delayed.solve(board, player, t0 + TAKE_EVEN_MOVE_SHARE * time_limit) \
                 if delayed is not None else take_even.solve(self.rules, board, player)
-            choice = self._strong(pos, STRONG[level], rng if seeded else None, t0, proved, refutes)
+            plan = STRONG[level]
+            learned = self.memory.losing(board) if plan.learns else frozenset()
+            choice = self._strong(pos, plan, rng if seeded else None, t0, proved, refutes, learned)
         choice.reason = self.reason(board, player, choice.column)
         return choice
 
@@ -165,7 +169,7 @@ class Engine:
         return choice
 
     def _strong(self, pos: Position, plan: Strong, rng: Any, t0: float, by_take_even: Solved | None,
-                refutes: Refuter | None) -> Choice:
+                refutes: Refuter | None, learned: frozenset[int] = frozenset()) -> Choice:
         """Levels 5 and perfect: a win/draw/loss solve, then a checked deepening.
 
         A proven win or draw is kept with a move that keeps it (any such move
@@ -179,7 +183,8 @@ class Engine:
         differ in how the limit is shared and in the classic game's help (``STRONG``).
         ``by_take_even`` is the take-even proof of the position, where there is one
         (:mod:`c4drake.search.take_even`): its win is played, its loss deepened at once;
-        ``refutes`` asks delayed take-even whether a move loses, before the search is asked.
+        ``refutes`` asks delayed take-even whether a move loses, before the search is asked;
+        ``learned``: the moves a lost game proved to lose here (:mod:`c4drake.search.memory`).
         """
         s = self.search
         deadline = s.deadline
@@ -201,7 +206,7 @@ class Engine:
             if column is not None:
                 return _proven(empty, Solved(1, column), s.nodes, t0)
         if empty > SOLVE_EMPTY:
-            return self._guarded(pos, t0, shares.deepen, prover, refutes)
+            return self._guarded(pos, t0, shares.deepen, prover, refutes, learned)
         solve_end = t0 + shares.solve * (deadline - t0)
         wdl = None
         if prover is s:  # a move that wins in few nodes, which the root solve may not reach in time
@@ -211,7 +216,7 @@ class Engine:
             s.resume(solve_end)
             wdl = prover.solve_wdl(pos)
         if wdl is None:
-            return self._guarded(pos, t0, shares.deepen, prover, refutes)
+            return self._guarded(pos, t0, shares.deepen, prover, refutes, learned)
         if wdl.value == 1:
             # the rest of the limit looks for the fastest win, so the robot does not dawdle
             s.resume(deadline)
@@ -249,7 +254,7 @@ class Engine:
         return choice
 
     def _guarded(self, pos: Position, t0: float, deepen_share: float, prover: Searcher | ClassicProver,
-                 refutes: Refuter | None) -> Choice:
+                 refutes: Refuter | None, learned: frozenset[int] = frozenset()) -> Choice:
         """Deepen, then try to prove the chosen move loses; if it does, drop it and repeat.
 
         Refuting a bad move is far cheaper than proving a good one: the
@@ -263,14 +268,15 @@ class Engine:
         over the moves left gets ``REDEEPEN_SHARE`` of what time remains, the
         check the rest. The check is ``prover``'s: the classic solver's where
         there is one, else the general search's; where ``refutes`` is given,
-        delayed take-even is asked first, on ``TAKE_EVEN_CHECK_SHARE`` of the time left.
+        delayed take-even is asked first, on ``TAKE_EVEN_CHECK_SHARE`` of the time left. The
+        ``learned`` moves, proved to lose in an earlier game, are dropped from the start.
         """
         s = self.search
         deadline = s.deadline
-        moves = list(pos.legal)
+        moves = [c for c in pos.legal if c not in learned] or list(pos.legal)
         now = time.perf_counter()
         s.resume(now + deepen_share * (deadline - now))
-        first = found = s.deepen(pos, s.cells)
+        first = found = s.deepen(pos, s.cells, moves)
         while True:
             if found.exact:  # the deepening reached the end: nothing to check
                 if found.score < 0 and len(moves) < len(pos.legal):
@@ -320,16 +326,14 @@ class Engine:
         game; in games of take-even's kind, the second player's take-even strategy, plain and
         delayed (:mod:`c4drake.search.take_even`, :mod:`c4drake.search.delayed`, a loss also
         where it refutes every move), on ``TAKE_EVEN_SHARE`` of the limit, which proves misère
-        positions from the first moves;
-        else a forced win by threats, then the win/draw/loss solve; None if none finished
-        in ``time_limit`` (benches and `c4drake match` count forced losses by it)."""
+        positions from the first moves; else a forced win by threats, then the win/draw/loss
+        solve; None if none finished in time (`c4drake match` counts forced losses by it)."""
         s = self.search
         pos = s.position(board, player)
         t0 = s.start(time_limit)
-        if self.book is not None:
-            entry = book_move(self.book, pos)
-            if entry is not None:
-                return entry
+        entry = book_move(self.book, pos) if self.book is not None else None
+        if entry is not None:
+            return entry
         if self.classic is not None:
             return self.classic.solve_wdl(pos)
         by_take_even = self.delayed.solve(board, player, t0 + TAKE_EVEN_SHARE * time_limit, replies=True) \
@@ -342,6 +346,16 @@ class Engine:
             return Solved(1, column)
         s.resume(s.deadline)
         return s.solve_wdl(pos)
+
+    def loses(self, board: Board, player: int, column: int, time_limit: float) -> bool | None:
+        """Whether ``column`` is proved to lose (None: not settled in time), by the strong levels'
+        check of a move (cheaper than :meth:`prove`'s value): delayed take-even's, then the search's."""
+        s = self.search
+        pos = s.position(board, player)
+        t0 = s.start(time_limit)
+        if self.delayed is not None and self.delayed.refutes(board, player, column, t0 + TAKE_EVEN_CHECK_SHARE * time_limit):
+            return True
+        return (self.classic or s).loses(pos, column)
 
     # -- analysis -------------------------------------------------------------
     def solve(self, board: Board, player: int, time_limit: float = 10.0) -> Analysis:

@@ -58,7 +58,9 @@ engine (:mod:`c4drake.search.engine`) carries out:
   own in a row" red's only winning move after "4613060" in a twentieth of a
   second, where `perfect` had played a losing one.
   Level 5 does the same without the book, the classic solver and the traps
-  in a proven draw: outside the classic game `perfect` is level 5 and those traps.
+  in a proven draw, and without learning from its lost games
+  (:mod:`c4drake.search.memory`): outside the classic game `perfect` is level 5
+  and those two.
 
 Every choice says what was proved about it (``Choice.proof``: a win, a
 draw, a loss, "no loss" -- the move was proved not to lose -- or nothing,
@@ -129,6 +131,8 @@ class Strong:
     # in a proven draw, the rest of the limit looks for a move that keeps it and sets the opponent
     # a trap (traps.drawing_trap); without, the first move the solve found to keep it is played
     draw_traps: bool = False
+    # after a lost game, the moves proved to have lost it are not played again there (memory)
+    learns: bool = False
 
     @property
     def classic(self) -> bool:
@@ -141,10 +145,10 @@ FIXED_DEPTH: dict[Level, FixedDepth] = {
     3: FixedDepth(4, 4.0), 4: FixedDepth(8)}
 # perfect's root solve had half the limit everywhere; outside the classic game level 5's 40%
 # won more (five before draw traps: 74 wins in 100 against 78; house: 91 and 93 against 92
-# and 95), so there perfect is level 5 and the traps in proven draws
+# and 95), so there perfect is level 5, the traps in proven draws and the memory of losses
 STRONG: dict[Level, Strong] = {
     5: Strong(Shares(0.4, 0.7)),
-    "perfect": Strong(Shares(0.4, 0.7), classic_shares=Shares(0.5, 0.4), draw_traps=True)}
+    "perfect": Strong(Shares(0.4, 0.7), classic_shares=Shares(0.5, 0.4), draw_traps=True, learns=True)}
 SOLVE_EMPTY = 34  # the root solve is tried with at most this many empty cells: with more it rarely finishes
 TAKE_EVEN_CHECK_SHARE = 0.5  # of what is left for the check that a move loses, for delayed take-even first
 TAKE_EVEN_MOVE_SHARE = 0.3  # of a move's limit, for delayed take-even's proof of the position

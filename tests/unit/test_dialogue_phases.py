@@ -295,6 +295,31 @@ def test_a_strong_robot_says_what_it_has_proved_when_it_changes(tmp_path: Path) 
     assert d.transcript[-1] == "Baxter: I have not moved yet in this game."
 
 
+def test_a_strong_robot_learns_which_of_its_moves_lost_a_game(tmp_path: Path) -> None:
+    """Misère with the robot yellow: the person answering every chip on top wins (take-even).
+    Afterwards `perfect` says it learned the moves that lost, and keeps them for the next game;
+    level 5 learns nothing."""
+    d = dialogue_at(Phase.LEVEL, tmp_path, rules=variant("misere"))
+    d.handle("perfect")
+    d.handle("you")  # the robot starts
+    while d.phase is Phase.MOVE:
+        assert d.game is not None
+        d.handle(str(d.game.board.history[-1][1]))
+    g = d.game
+    assert d.phase is Phase.AGAIN and g is not None
+    assert d.rules is not None and d.rules.outcome_after_move(g.board) == g.person
+    learned = len(g.engine.memory)
+    assert learned >= 1
+    assert any(line.startswith("Baxter: I see which of my moves lost this game") for line in d.transcript)
+    d.handle("y")
+    d.handle("5")  # level 5 does not learn
+    d.handle("you")
+    assert d.game is not None and d.game is not g and d.game.engine is g.engine
+    while d.phase is Phase.MOVE:
+        d.handle(str(d.game.board.history[-1][1]))
+    assert len(g.engine.memory) == learned
+
+
 def _threatens(board: Board, column: int) -> bool:
     """Whether yellow's chip in ``column`` leaves yellow a win on its next move (standard rules)."""
     rules, after = standard(), board.copy()

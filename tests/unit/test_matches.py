@@ -17,6 +17,16 @@ def test_every_loss_decided_by_the_opening_is_counted_as_forced() -> None:
     assert res.losses > 0 and res.forced == res.losses  # whoever reaches (0, 3) first wins, at once
 
 
+def test_perfect_learns_from_every_game_it_lost_after_a_move_of_its_own() -> None:
+    """Whoever reaches (0, 3) first wins: each lost game in which `perfect` moved ends with a
+    move of its that let the opponent in, proved at once; level 3 learns nothing."""
+    res = play_match(FIRST_TO_THE_MIDDLE, "perfect", 3, games=12, time_limit=0.1, seed=5)
+    moved = sum(len(moves) > (0 if side == "yellow" else 1)
+                for side, moves in (line.split(": ") for line in res.lost))
+    assert moved >= 1 and res.learned >= moved
+    assert play_match(FIRST_TO_THE_MIDDLE, 3, "perfect", games=12, time_limit=0.1, seed=5).learned == 0
+
+
 def test_the_stronger_level_does_not_lose_unforced_on_a_small_board() -> None:
     small = RuleSet(standard().conditions, rows=4, columns=5)
     res = play_match(small, "perfect", 1, games=6, time_limit=0.2, seed=1)

@@ -1,0 +1,68 @@
+"""What a strong level learned from the games it lost: its moves proved to lose, by position.
+
+With more than a few chips on the board a strong level's move is a
+deepening's guess, checked for a loss in what is left of the move's limit;
+some losing moves take far longer to refute than that, and the engine would
+play them again in the same position, so a person (or a match's opponent) who
+found a win could repeat it. Under the standard rules plus a 2x2 square
+`perfect` lost two games of a match as yellow after "0133" by playing 1; the
+walk back from the end of the first proves that 1 lost in under 60 s (in 30 s
+it gets as far as yellow's 4 after "013311"). After a lost game
+:meth:`LossMemory.learn` proves, from the robot's last move back, which of its
+moves lost; each one proved is refuted at once the next time the position is
+met (the strong levels' check before they play a move).
+"""
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+from c4drake.game.board import Board, other
+from c4drake.game.rules import RuleSet
+
+# (board, player to move, column, seconds): is the move proved to lose? None: not settled (Engine.loses)
+Loses = Callable[[Board, int, int, float], bool | None]
+
+
+class LossMemory:
+    """The moves proved to lose, by the position they were played in."""
+
+    def __init__(self) -> None:
+        self._lost: dict[Board, set[int]] = {}
+
+    def __len__(self) -> int:
+        return sum(len(columns) for columns in self._lost.values())
+
+    def losing(self, board: Board) -> frozenset[int]:
+        """The columns proved to lose on ``board``."""
+        return frozenset(self._lost.get(board, ()))
+
+    def remember(self, board: Board, column: int) -> None:
+        """Note that ``column`` loses on ``board``."""
+        self._lost.setdefault(board.copy(), set()).add(column)
+
+    def learn(self, rules: RuleSet, loses: Loses, game: Board, side: int, until: float) -> int:
+        """From the end of the lost ``game`` back, each of ``side``'s moves that ``loses`` proves
+        lost (each proof on the time left before ``until``) is remembered; the walk stops at the
+        first move not proved so, since proofs only get harder further back. Returns how many
+        moves were learned."""
+        movers = [int(game.grid[row, column]) for row, column in game.history]
+        boards = [Board(game.rows, game.columns)]
+        for player, (_, column) in zip(movers, game.history):
+            boards.append(boards[-1].copy())
+            boards[-1].drop(column, player)
+        learned = 0
+        for i in range(len(game.history) - 1, -1, -1):
+            column = game.history[i][1]
+            if movers[i] != side:
+                continue
+            left = until - time.perf_counter()
+            if left <= 0:
+                break
+            outcome = rules.outcome_after_move(boards[i + 1])
+            lost = outcome == other(side) if outcome is not None else loses(boards[i], side, column, left)
+            if not lost:
+                break
+            self.remember(boards[i], column)
+            learned += 1
+        return learned

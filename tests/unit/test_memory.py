@@ -1,0 +1,88 @@
+"""What a strong level learns from a lost game, checked against plain minimax."""
+from __future__ import annotations
+
+import time
+
+from c4drake.game.board import YELLOW, Board, other
+from c4drake.game.rules import RuleSet
+from c4drake.search.engine import Engine
+from c4drake.search.memory import LossMemory
+from c4drake.search.reference import random_positions, reference_solve, variant
+
+
+def _loses(rules: RuleSet, board: Board, player: int, column: int) -> bool:
+    after = board.copy()
+    after.drop(column, player)
+    outcome = rules.outcome_after_move(after)
+    if outcome is not None:
+        return outcome == other(player)
+    return reference_solve(rules, after, other(player))[0] == 1
+
+
+def _played_out(rules: RuleSet, board: Board, player: int) -> Board:
+    """The game from ``board`` on, both sides playing minimax's first best move."""
+    game = board.copy()
+    while rules.outcome_after_move(game) is None and game.legal_moves():
+        game.drop(reference_solve(rules, game, player)[2][0], player)
+        player = other(player)
+    return game
+
+
+def test_a_lost_game_teaches_every_move_that_lost_it_and_no_other() -> None:
+    """A side that was not lost plays a losing move, then both sides play on best: the memory
+    holds that move for its position, and every move it holds loses by minimax."""
+    taught = 0
+    for name in ("standard", "misere", "mixed"):
+        rules = variant(name, 4, 5)
+        engine = Engine(rules)
+        for board, player in random_positions(rules, 20, 9, len(name)):
+            if reference_solve(rules, board, player)[0] < 0:
+                continue
+            losing = [c for c in board.legal_moves() if _loses(rules, board, player, c)]
+            if not losing:
+                continue
+            start = board.copy()
+            board.drop(losing[0], player)
+            game = _played_out(rules, board, other(player))
+            assert rules.outcome_after_move(game) == other(player)
+            memory = LossMemory()
+            learned = memory.learn(rules, engine.loses, game, player, time.perf_counter() + 30)
+            assert memory.losing(start) == {losing[0]}, (name, start.to_text())
+            own = 0
+            replay = Board(rules.rows, rules.columns)
+            for row, column in game.history:
+                mover = int(game.grid[row, column])
+                if mover == player:
+                    assert all(_loses(rules, replay, player, c) for c in memory.losing(replay))
+                    own += bool(memory.losing(replay))
+                replay.drop(column, mover)
+            assert learned == own == len(memory) >= 1
+            taught += 1
+    assert taught >= 20, taught
+
+
+def test_the_walk_back_stops_at_a_move_that_did_not_lose() -> None:
+    """Red's 1 after yellow's 1 keeps the draw; its 2 after "112" throws away a win (yellow's 3
+    then makes an open row of three), its 0 then blocks one end: the last two are learned."""
+    rules = variant("standard", 4, 5)
+    game = Board.from_moves("1122304", 4, 5)
+    red = other(YELLOW)
+    assert rules.outcome_after_move(game) == other(red)
+    assert reference_solve(rules, Board.from_moves("11", 4, 5), other(red))[0] == 0
+    memory = LossMemory()
+    assert memory.learn(rules, Engine(rules).loses, game, red, time.perf_counter() + 30) == 2
+    assert memory.losing(Board.from_moves("112", 4, 5)) == {2}
+    assert memory.losing(Board.from_moves("11223", 4, 5)) == {0}
+    assert memory.losing(Board.from_moves("1", 4, 5)) == frozenset()
+
+
+def test_perfect_does_not_play_a_move_it_learned_loses() -> None:
+    rules = variant("capped")  # 42 empty cells: the move is a checked deepening's, not a solve's
+    engine = Engine(rules)
+    board = Board(rules.rows, rules.columns)
+    first = engine.choose(board, board.to_move(), level="perfect", time_limit=0.3).column
+    engine.memory.remember(board, first)
+    assert engine.choose(board, board.to_move(), level="perfect", time_limit=0.3).column != first
+    for column in board.legal_moves():  # every move learned: it still plays one
+        engine.memory.remember(board, column)
+    assert engine.choose(board, board.to_move(), level="perfect", time_limit=0.3).column in board.legal_moves()
