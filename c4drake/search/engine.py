@@ -105,7 +105,7 @@ class Engine:
         self.book: OpeningBook | None = default_book() if classic else None
         self.classic: ClassicProver | None = (ClassicProver(shared_solver(), self.search)
                                               if classic and not self.compiled.pure else None)
-        self.memory = LossMemory()  # what the strong levels learned from lost games (matches teach it)
+        self.memory = LossMemory()  # what `perfect` learned from its lost games (matches, the dialogue)
         self.search.warm_up()
         if self.delayed is not None:
             self.delayed.warm_up()
@@ -351,11 +351,11 @@ class Engine:
         """Whether ``column`` is proved to lose (None: not settled in time), by the strong levels'
         check of a move (cheaper than :meth:`prove`'s value): delayed take-even's, then the search's."""
         s = self.search
-        pos = s.position(board, player)
         t0 = s.start(time_limit)
-        if self.delayed is not None and self.delayed.refutes(board, player, column, t0 + TAKE_EVEN_CHECK_SHARE * time_limit):
+        delayed = self.delayed if self.take_even else None  # as in play: not in the classic game
+        if delayed is not None and delayed.refutes(board, player, column, t0 + TAKE_EVEN_CHECK_SHARE * time_limit):
             return True
-        return (self.classic or s).loses(pos, column)
+        return (self.classic or s).loses(s.position(board, player), column)
 
     # -- analysis -------------------------------------------------------------
     def solve(self, board: Board, player: int, time_limit: float = 10.0) -> Analysis:
