@@ -23,7 +23,7 @@ from c4drake.search.engine import Engine
 
 ROOT_SHARE = 0.2  # of the limit, for the proof of the position itself
 LEAF_LIMITS = (5.0, 15.0)  # seconds at most for the proof of one position one, then two moves on
-FIRST_FACTOR = 3.0  # how much longer the proof of the engine's own choice, the last move before it, is
+FIRST_FACTOR = 3.0  # at the last ply, the slice after the engine's own choice, in the others' slices
 
 
 def prove_deeper(engine: Engine, board: Board, player: int, time_limit: float) -> int | None:

@@ -126,7 +126,7 @@ class DelayedTakeEven:
         free move, so that the reply to a move checked is any column, with ``FREE_MOVES`` after it).
         ``replies``: a loss is also proved where every move is refuted (:meth:`refutes`), which
         gives the winner's first answer for free: under a diagonal of three for yellow, red after
-        "122" is proved lost so in 2.8 s, where no proof with the free moves counted from the
+        "122" is proved lost so in under 3 s, where no proof with the free moves counted from the
         position itself finishes in 20 s. Proofs want it; in play each move is checked in turn."""
         plain = take_even.solve(self.rules, board, to_move)
         if plain is not None:

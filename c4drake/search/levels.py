@@ -143,9 +143,10 @@ class Strong:
 FIXED_DEPTH: dict[Level, FixedDepth] = {
     "paper": FixedDepth(2, paper=True), 1: FixedDepth(1, 80.0, 0.30), 2: FixedDepth(2, 30.0, 0.10),
     3: FixedDepth(4, 4.0), 4: FixedDepth(8)}
-# perfect's root solve had half the limit everywhere; outside the classic game level 5's 40%
-# won more (five before draw traps: 74 wins in 100 against 78; house: 91 and 93 against 92
-# and 95), so there perfect is level 5, the traps in proven draws and the memory of losses
+# outside the classic game perfect is level 5 plus the traps in proven draws and the memory of
+# lost games, so that it is no weaker by construction; there its root solve had half the limit,
+# which 100-game runs could not tell from level 5's 40% (house: 91 and 93 wins against 92 and
+# 95; misère: 88 against 84)
 STRONG: dict[Level, Strong] = {
     5: Strong(Shares(0.4, 0.7)),
     "perfect": Strong(Shares(0.4, 0.7), classic_shares=Shares(0.5, 0.4), draw_traps=True, learns=True)}
