@@ -324,10 +324,10 @@ def game_over(d: Conversation) -> None:
     g = d.game
     if g is not None and d.rules is not None and g.level in STRONG and STRONG[g.level].learns \
             and d.rules.outcome_after_move(g.board) == g.person:
+        d.robot("Let me see where I went wrong.")
         until = time.perf_counter() + LEARN_MOVES * d.settings.time_limit
         learned = g.engine.memory.learn(d.rules, g.engine.loses, g.board, g.robot, until)
-        if learned:
-            d.robot(f"I see which of my moves lost this game ({learned}); I will not play them again "
-                    "in those positions.")
+        d.robot(f"I see which of my moves lost this game ({learned}); I will not play them again in those "
+                "positions." if learned else "I could not prove in time which of my moves lost it.")
     d.games_played += 1
     d.begin(Phase.AGAIN)

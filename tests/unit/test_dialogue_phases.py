@@ -310,7 +310,8 @@ def test_a_strong_robot_learns_which_of_its_moves_lost_a_game(tmp_path: Path) ->
     assert d.rules is not None and d.rules.outcome_after_move(g.board) == g.person
     learned = len(g.engine.memory)
     assert learned >= 1
-    assert any(line.startswith("Baxter: I see which of my moves lost this game") for line in d.transcript)
+    looked = d.transcript.index("Baxter: Let me see where I went wrong.")
+    assert d.transcript[looked + 1].startswith(f"Baxter: I see which of my moves lost this game ({learned})")
     d.handle("y")
     d.handle("5")  # level 5 does not learn
     d.handle("you")
