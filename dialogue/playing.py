@@ -16,7 +16,7 @@ from c4drake.game.words import read_number
 from c4drake.game_runner import seen_drop
 from c4drake.search.engine import Choice, Engine
 from c4drake.search.explain import verdict
-from c4drake.search.levels import STRONG, read_level
+from c4drake.search.levels import STRONG, learns, read_level
 
 from .conversation import Conversation, Game, Pending, Phase
 from .teaching import demo_chip, start_demonstration
@@ -322,8 +322,7 @@ def game_over(d: Conversation) -> None:
     """Count the game; at a level that learns (`perfect`), after a loss, find which of the robot's
     moves lost it (:mod:`c4drake.search.memory`), so that the person cannot win the same way twice."""
     g = d.game
-    if g is not None and d.rules is not None and g.level in STRONG and STRONG[g.level].learns \
-            and d.rules.outcome_after_move(g.board) == g.person:
+    if g is not None and d.rules is not None and learns(g.level) and d.rules.outcome_after_move(g.board) == g.person:
         d.robot("Let me see where I went wrong.")
         until = time.perf_counter() + LEARN_MOVES * d.settings.time_limit
         learned = g.engine.memory.learn(d.rules, g.engine.loses, g.board, g.robot, until)

@@ -20,7 +20,7 @@ from c4drake.game.match import opening, play_game
 from c4drake.game.rules import RuleSet
 from c4drake.search.deeper import prove_deeper
 from c4drake.search.engine import Engine
-from c4drake.search.levels import STRONG, Level
+from c4drake.search.levels import Level, learns
 
 OPENING_PLIES = 2
 LEARN_TIME = 60.0  # seconds, after a game `perfect` lost, to prove which of its moves lost it (memory)
@@ -86,7 +86,7 @@ def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, 
             if len(played.moves) <= OPENING_PLIES or lost_from_the_start(engines["a"], start, side_a, prove_time):
                 result.forced += 1
         for side, key, level in ((side_a, "a", level_a), (other(side_a), "b", level_b)):
-            if played.outcome == other(side) and level in STRONG and STRONG[level].learns:
+            if played.outcome == other(side) and learns(level):
                 engine = engines[key]
                 learned = engine.memory.learn(rules, engine.loses, played.board, side, time.perf_counter() + LEARN_TIME)
                 result.learned += learned if key == "a" else 0

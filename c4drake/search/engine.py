@@ -285,12 +285,7 @@ class Engine:
                     break
             else:
                 s.resume(deadline)
-                now = time.perf_counter()
-                # delayed take-even first, on its share of the time: it refutes opening moves
-                # whose refutation the search cannot reach
-                loses = True if refutes is not None and \
-                    refutes(found.column, now + TAKE_EVEN_CHECK_SHARE * (deadline - now)) else \
-                    prover.loses(pos, found.column)
+                loses = _move_loses(prover, pos, found.column, refutes, deadline)
                 if loses is None:  # out of time
                     break
                 if not loses:  # proven: at least a draw
@@ -351,11 +346,10 @@ class Engine:
         """Whether ``column`` is proved to lose (None: not settled in time), by the strong levels'
         check of a move (cheaper than :meth:`prove`'s value): delayed take-even's, then the search's."""
         s = self.search
-        t0 = s.start(time_limit)
-        delayed = self.delayed if self.take_even else None  # as in play: not in the classic game
-        if delayed is not None and delayed.refutes(board, player, column, t0 + TAKE_EVEN_CHECK_SHARE * time_limit):
-            return True
-        return (self.classic or s).loses(s.position(board, player), column)
+        s.start(time_limit)
+        # as in play: delayed take-even not in the classic game, where the classic solver checks
+        refutes = functools.partial(self.delayed.refutes, board, player) if self.take_even else None
+        return _move_loses(self.classic or s, s.position(board, player), column, refutes, s.deadline)
 
     # -- analysis -------------------------------------------------------------
     def solve(self, board: Board, player: int, time_limit: float = 10.0) -> Analysis:
@@ -381,6 +375,17 @@ class Engine:
         playable = sum(1 << self.search.cell(pos, c) for c in pos.legal)
         above = move << 1 if board.heights[column] + 1 < board.rows else 0
         return explain.reason(me, you, move, playable, (playable & ~move) | above)
+
+
+def _move_loses(prover: Searcher | ClassicProver, pos: Position, column: int, refutes: Refuter | None,
+                deadline: float) -> bool | None:
+    """The strong levels' check that a move loses, by ``deadline``: delayed take-even first, on
+    ``TAKE_EVEN_CHECK_SHARE`` of the time left (it refutes opening moves whose refutation the
+    search cannot reach), then ``prover``; None: out of time."""
+    now = time.perf_counter()
+    if refutes is not None and refutes(column, now + TAKE_EVEN_CHECK_SHARE * (deadline - now)):
+        return True
+    return prover.loses(pos, column)
 
 
 def _proven(empty: int, solved: Solved, nodes: int, t0: float) -> Choice:

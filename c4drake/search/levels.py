@@ -164,6 +164,11 @@ DRAW_TRAP_SHARE = 0.7  # in a proven draw, of the time left, for finding traps (
 TRAP_DEPTH = 2
 
 
+def learns(level: Level) -> bool:
+    """Whether ``level`` learns from its lost games (:mod:`c4drake.search.memory`)."""
+    return level in STRONG and STRONG[level].learns
+
+
 class UnknownLevel(ValueError):
     """Not one of ``LEVELS``; the message lists them."""
 

@@ -46,23 +46,20 @@ class LossMemory:
         lost (each proof on the time left before ``until``) is remembered; the walk stops at the
         first move not proved so, since proofs only get harder further back. Returns how many
         moves were learned."""
-        movers = [int(game.grid[row, column]) for row, column in game.history]
-        boards = [Board(game.rows, game.columns)]
-        for player, (_, column) in zip(movers, game.history):
-            boards.append(boards[-1].copy())
-            boards[-1].drop(column, player)
+        board = game.copy()
         learned = 0
-        for i in range(len(game.history) - 1, -1, -1):
-            column = game.history[i][1]
-            if movers[i] != side:
+        while board.history:
+            row, column = board.history[-1]
+            mine = int(board.grid[row, column]) == side
+            outcome = rules.outcome_after_move(board) if mine else None
+            board.undo()  # the position the move was played in
+            if not mine:
                 continue
             left = until - time.perf_counter()
             if left <= 0:
                 break
-            outcome = rules.outcome_after_move(boards[i + 1])
-            lost = outcome == other(side) if outcome is not None else loses(boards[i], side, column, left)
-            if not lost:
+            if not (outcome == other(side) if outcome is not None else loses(board, side, column, left)):
                 break
-            self.remember(boards[i], column)
+            self.remember(board, column)
             learned += 1
         return learned
