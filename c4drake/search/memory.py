@@ -10,7 +10,11 @@ walk back from the end of the first proves that 1 lost in under 60 s (in 30 s
 it gets as far as yellow's 4 after "013311"). After a lost game
 :meth:`LossMemory.learn` proves, from the robot's last move back, which of its
 moves lost; each one proved is refuted at once the next time the position is
-met (the strong levels' check before they play a move).
+met (the strong levels' check before they play a move). Knowing that 1 lost
+is not knowing what holds: the next game played 5, which lost as well (only 3
+holds). So the time left after the walk goes to the other moves in the
+earliest position where a move was proved lost, and those proved lost are
+remembered too.
 """
 from __future__ import annotations
 
@@ -45,9 +49,10 @@ class LossMemory:
         """From the end of the lost ``game`` back, each of ``side``'s moves that ``loses`` proves
         lost (each proof on the time left before ``until``) is remembered; the walk stops at the
         first move not proved so, since proofs only get harder further back. Returns how many
-        moves were learned."""
+        moves were learned, with those of :meth:`study` in the earliest such position."""
         board = game.copy()
         learned = 0
+        earliest: Board | None = None
         while board.history:
             row, column = board.history[-1]
             mine = int(board.grid[row, column]) == side
@@ -61,5 +66,20 @@ class LossMemory:
             if not (outcome == other(side) if outcome is not None else loses(board, side, column, left)):
                 break
             self.remember(board, column)
+            earliest = board.copy()
             learned += 1
-        return learned
+        return learned + (self.study(loses, earliest, side, until) if earliest is not None else 0)
+
+    def study(self, loses: Loses, board: Board, side: int, until: float) -> int:
+        """Check ``side``'s moves on ``board`` not known to lose yet, sharing the time left before
+        ``until`` among them; remember those proved lost. Returns how many were."""
+        found = 0
+        columns = [c for c in board.legal_moves() if c not in self.losing(board)]
+        for k, column in enumerate(columns):
+            left = until - time.perf_counter()
+            if left <= 0:
+                break
+            if loses(board, side, column, left / (len(columns) - k)):
+                self.remember(board, column)
+                found += 1
+        return found

@@ -30,7 +30,8 @@ def _played_out(rules: RuleSet, board: Board, player: int) -> Board:
 
 def test_a_lost_game_teaches_every_move_that_lost_it_and_no_other() -> None:
     """A side that was not lost plays a losing move, then both sides play on best: the memory
-    holds that move for its position, and every move it holds loses by minimax."""
+    holds that move for its position, with every other move that loses there (the study of
+    the earliest lost move's position), and every move it holds loses by minimax."""
     taught = 0
     for name in ("standard", "misere", "mixed"):
         rules = variant(name, 4, 5)
@@ -47,31 +48,38 @@ def test_a_lost_game_teaches_every_move_that_lost_it_and_no_other() -> None:
             assert rules.outcome_after_move(game) == other(player)
             memory = LossMemory()
             learned = memory.learn(rules, engine.loses, game, player, time.perf_counter() + 30)
-            assert memory.losing(start) == {losing[0]}, (name, start.to_text())
-            own = 0
+            assert losing[0] in memory.losing(start), (name, start.to_text())
+            studied: list[frozenset[int]] = []  # the moves learned in each position, in the game's order
             replay = Board(rules.rows, rules.columns)
             for row, column in game.history:
                 mover = int(game.grid[row, column])
-                if mover == player:
+                if mover == player and memory.losing(replay):
                     assert all(_loses(rules, replay, player, c) for c in memory.losing(replay))
-                    own += bool(memory.losing(replay))
+                    if not studied:  # the earliest: every move that loses there
+                        assert memory.losing(replay) == {c for c in replay.legal_moves()
+                                                         if _loses(rules, replay, player, c)}
+                    studied.append(memory.losing(replay))
                 replay.drop(column, mover)
-            assert learned == own == len(memory) >= 1
+            assert learned == len(memory) == sum(map(len, studied)) >= 1
             taught += 1
     assert taught >= 20, taught
 
 
 def test_the_walk_back_stops_at_a_move_that_did_not_lose() -> None:
     """Red's 1 after yellow's 1 keeps the draw; its 2 after "112" throws away a win (yellow's 3
-    then makes an open row of three), its 0 then blocks one end: the last two are learned."""
+    then makes an open row of three), its 0 then blocks one end: the last two are learned, and
+    in "112", where red first went wrong, every other move that loses there too."""
     rules = variant("standard", 4, 5)
     game = Board.from_moves("1122304", 4, 5)
     red = other(YELLOW)
     assert rules.outcome_after_move(game) == other(red)
     assert reference_solve(rules, Board.from_moves("11", 4, 5), other(red))[0] == 0
+    wrong = Board.from_moves("112", 4, 5)
+    losing = {c for c in wrong.legal_moves() if _loses(rules, wrong, red, c)}
+    assert 2 in losing and len(losing) < len(wrong.legal_moves())
     memory = LossMemory()
-    assert memory.learn(rules, Engine(rules).loses, game, red, time.perf_counter() + 30) == 2
-    assert memory.losing(Board.from_moves("112", 4, 5)) == {2}
+    assert memory.learn(rules, Engine(rules).loses, game, red, time.perf_counter() + 30) == 1 + len(losing)
+    assert memory.losing(wrong) == losing
     assert memory.losing(Board.from_moves("11223", 4, 5)) == {0}
     assert memory.losing(Board.from_moves("1", 4, 5)) == frozenset()
 
