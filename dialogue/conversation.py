@@ -35,6 +35,7 @@ from .body import Body
 from .library import Library, SavedGame, Unfinished, free_file, is_folder, occupied, short_name, slug, tidy_name
 from .pictures import Pictures
 from .progress import Progress, forget, progress_path
+from .recall import keep
 from .text import board_text
 from .words import Drop, condition_words, ways_to_win
 
@@ -363,6 +364,7 @@ class Conversation(abc.ABC):
         self.rules_path = self.saved_to = path
         self.saved_text = text
         self.robot(f"I saved {ways_to_win(len(self.rules.conditions))} in {path}")
+        self.keep_memory()
         if self.progress_file != notes:  # the game's file moved (first save, 'save to'): its notes go with it
             if self._notes_current():
                 self._move_notes(notes)
@@ -372,6 +374,18 @@ class Conversation(abc.ABC):
             self.robot(f"I keep it among my games as '{self.game_name}'; "
                        "to call it something else, type 'call it' and the name.")
         return path
+
+    def keep_memory(self) -> None:
+        """Keep what the robot learned from lost games of these rules beside their file, once the
+        file holds these rules (:mod:`dialogue.recall`); a failure is said."""
+        g = self.game
+        if (g is None or g.engine.rules is not self.rules or not g.engine.memory or self.saved_to is None
+                or self.unsaved()):
+            return
+        assert self.rules is not None
+        failure = keep(g.engine.memory, self.rules, self.saved_to)
+        if failure is not None:
+            self.robot(failure)
 
     def _elsewhere(self, failed: Path) -> Path:
         """A file in the first folder that looks writable (home, here, the temporary folder), for the offer."""

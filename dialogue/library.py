@@ -21,6 +21,7 @@ from typing import Any
 from c4drake.game.board import Board
 from c4drake.game.rules import RuleSet
 from c4drake.game.words import article, line_name, number_word
+from c4drake.search.memory import SUFFIX as MEMORY
 
 from .lines import clean
 from .progress import SUFFIX, Progress, progress_path
@@ -144,7 +145,7 @@ class Library:
 
     def games(self) -> list[SavedGame]:
         """Every rules file in the folder, by name; an unreadable one with its reason."""
-        found = [self._game(path) for path in self._files("*.json") if not path.name.endswith(SUFFIX)]
+        found = [self._game(path) for path in self._files("*.json") if not path.name.endswith((SUFFIX, MEMORY))]
         return sorted(found, key=lambda g: (g.name.casefold(), g.path.name))
 
     def _game(self, path: Path) -> SavedGame:

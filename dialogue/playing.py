@@ -19,6 +19,7 @@ from c4drake.search.explain import verdict
 from c4drake.search.levels import STRONG, learns, read_level
 
 from .conversation import Conversation, Game, Pending, Phase
+from .recall import recall
 from .teaching import demo_chip, start_demonstration
 from .text import board_text
 from .words import I_START, RESIGN_WORDS, SURE_WORDS, WHY_WORDS, YOU_START, colour_named, command, parse_drop, win_words
@@ -68,9 +69,15 @@ def start_game(d: Conversation, person: int) -> None:
     assert d.rules is not None
     d.body.clear_board()
     # the engine of the last game of these rules carries on: what it learned from losses stays
-    engine = d.game.engine if d.game is not None and d.game.engine.rules is d.rules else Engine(d.rules)
+    if d.game is not None and d.game.engine.rules is d.rules:
+        engine, recalled = d.game.engine, None
+    else:
+        engine = Engine(d.rules)
+        engine.memory, recalled = recall(d.rules, d.rules_path)
     d.game = Game(d.rules.new_board(), person, other(person), d.level, engine)
     d.phase = Phase.MOVE
+    if recalled is not None:
+        d.robot(recalled)
     d.robot(f"You play {NAME[person]}, I play {NAME[other(person)]}. The board is empty.")
     if person == YELLOW:
         d.robot(YOUR_MOVE)
@@ -328,5 +335,7 @@ def game_over(d: Conversation) -> None:
         learned = g.engine.memory.learn(d.rules, g.engine.loses, g.board, g.robot, until)
         d.robot(f"I see which of my moves lost this game ({learned}); I will not play them again in those "
                 "positions." if learned else "I could not prove in time which of my moves lost it.")
+        if learned:
+            d.keep_memory()
     d.games_played += 1
     d.begin(Phase.AGAIN)

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from c4drake.game.board import RED, YELLOW, Board, BoardError
-from c4drake.game.storage import write_json
+from c4drake.game.storage import beside, write_json
 
 from .words import Drop
 
@@ -28,11 +28,8 @@ KINDS = (ANSWER, REJECTED, ELSEWHERE, NOWHERE)
 
 
 def progress_path(rules_path: Path) -> Path:
-    """The notes beside a rules file: ``game.json`` keeps them in ``game.progress.json``; a name
-    without that suffix keeps its whole name (``b.-2`` in ``b.-2.progress.json``, not in
-    ``b.progress.json``, which is ``b.json``'s)."""
-    base = rules_path.stem if rules_path.suffix == ".json" else rules_path.name
-    return rules_path.with_name(base + SUFFIX)
+    """The notes beside a rules file (:func:`c4drake.game.storage.beside`)."""
+    return beside(rules_path, SUFFIX)
 
 
 @dataclass

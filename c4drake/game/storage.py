@@ -38,6 +38,14 @@ def write_text(path: str | Path, text: str) -> None:
         raise OSError(e.errno, f"cannot write {path}: {e.strerror or e}") from None
 
 
+def beside(path: Path, suffix: str) -> Path:
+    """The file kept beside ``path`` with ``suffix``: ``game.json`` keeps its notes in
+    ``game.progress.json``; a name without ``.json`` keeps its whole name (``b.-2`` in
+    ``b.-2.progress.json``, not in ``b.progress.json``, which is ``b.json``'s)."""
+    base = path.stem if path.suffix == ".json" else path.name
+    return path.with_name(base + suffix)
+
+
 def write_json(path: str | Path, data: Any) -> None:
     """``write_text`` of ``data`` as indented JSON, one trailing newline."""
     write_text(path, json.dumps(data, indent=1) + "\n")

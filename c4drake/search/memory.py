@@ -15,14 +15,27 @@ is not knowing what holds: the next game played 5, which lost as well (only 3
 holds). So the time left after the walk goes to the other moves in the
 earliest position where a move was proved lost, and those proved lost are
 remembered too.
+
+What was learned is kept beside the game's rules file (:data:`SUFFIX`), so
+that it outlives the session: a file of its own, since the rules file holds
+only what the person taught (the spec's format). It names the rules it was
+proved under, and is used only with those.
 """
 from __future__ import annotations
 
+import json
 import time
 from collections.abc import Callable
+from pathlib import Path
+from typing import Any
 
-from c4drake.game.board import Board, other
+from c4drake.game.board import Board, BoardError, other
 from c4drake.game.rules import RuleSet
+from c4drake.game.storage import write_json
+
+FORMAT = "c4drake.memory/1"
+SUFFIX = ".memory.json"  # beside the rules file: game.json's memory is game.memory.json
+MAX_BYTES = 8 << 20
 
 # (board, player to move, column, seconds): is the move proved to lose? None: not settled (Engine.loses)
 Loses = Callable[[Board, int, int, float], bool | None]
@@ -40,6 +53,11 @@ class LossMemory:
     def losing(self, board: Board) -> frozenset[int]:
         """The columns proved to lose on ``board``."""
         return frozenset(self._lost.get(board, ()))
+
+    def update(self, other_memory: LossMemory) -> None:
+        """Also hold every move ``other_memory`` holds."""
+        for board, columns in other_memory._lost.items():
+            self._lost.setdefault(board, set()).update(columns)
 
     def remember(self, board: Board, column: int) -> None:
         """Note that ``column`` loses on ``board``."""
@@ -83,3 +101,41 @@ class LossMemory:
                 self.remember(board, column)
                 found += 1
         return found
+
+    # -- the file ---------------------------------------------------------
+    def save(self, path: Path, rules: RuleSet) -> None:
+        """Atomic and checked (`c4drake.game.storage`): a failure keeps the previous file and names this one."""
+        lost = [{"board": board.to_text(), "columns": sorted(columns)} for board, columns in self._lost.items()]
+        write_json(path, {"format": FORMAT, "rules": _proved_under(rules), "lost": lost})
+
+    @classmethod
+    def read(cls, path: Path, rules: RuleSet) -> LossMemory:
+        """The memory in ``path`` if it was learned under ``rules`` (else empty); ValueError saying
+        why it cannot be read (OSError when the file cannot)."""
+        if path.stat().st_size > MAX_BYTES:
+            raise ValueError(f"more than {MAX_BYTES} bytes")
+        memory = cls()
+        try:
+            data = json.loads(path.read_text(encoding="utf-8"))
+            if not isinstance(data, dict) or data.get("format") != FORMAT:
+                raise ValueError(f"not a {FORMAT} file")
+            if data["rules"] != _proved_under(rules):
+                return memory
+            for entry in data["lost"]:
+                board = Board.from_text(entry["board"], rules.rows, rules.columns)
+                columns = [int(c) for c in entry["columns"]]
+                if not all(board.can_drop(c) for c in columns):
+                    raise ValueError(f"a move that cannot be played on {'/'.join(board.to_text())}")
+                memory._lost[board] = set(columns)
+        except (UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
+            raise ValueError(f"not JSON ({type(e).__name__})") from None
+        except (KeyError, TypeError, AttributeError) as e:
+            raise ValueError(f"a part is missing or of the wrong kind ({type(e).__name__}: {e})") from None
+        except BoardError as e:
+            raise ValueError(f"a board: {e}") from None
+        return memory
+
+
+def _proved_under(rules: RuleSet) -> dict[str, Any]:
+    """What a memory's moves were proved under: the board and the conditions (not the game's name)."""
+    return {key: value for key, value in rules.to_dict().items() if key in ("board", "conditions")}

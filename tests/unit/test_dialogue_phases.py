@@ -17,7 +17,9 @@ from c4drake.game.board import YELLOW, Board
 from c4drake.game.gametree import GameTree
 from c4drake.game.match import winning_drop
 from c4drake.game.rules import RuleSet, standard
+from c4drake.game.words import plural
 from c4drake.learn.teacher import SimulatedTeacher, same_meaning
+from c4drake.search.memory import LossMemory
 from c4drake.search.reference import variant
 from dialogue.conversation import Phase, Settings
 from dialogue.core import Dialogue
@@ -295,30 +297,63 @@ def test_a_strong_robot_says_what_it_has_proved_when_it_changes(tmp_path: Path) 
     assert d.transcript[-1] == "Baxter: I have not moved yet in this game."
 
 
-def test_a_strong_robot_learns_which_of_its_moves_lost_a_game(tmp_path: Path) -> None:
-    """Misère with the robot yellow: the person answering every chip on top wins (take-even).
-    Afterwards `perfect` says it learned the moves that lost, and keeps them for the next game;
-    level 5 learns nothing."""
-    d = dialogue_at(Phase.LEVEL, tmp_path, rules=variant("misere"))
-    d.handle("perfect")
+def _lose_as_yellow(d: Dialogue) -> None:
+    """Misère with the robot yellow: the person answering every chip on top wins (take-even)."""
     d.handle("you")  # the robot starts
     while d.phase is Phase.MOVE:
         assert d.game is not None
         d.handle(str(d.game.board.history[-1][1]))
+    assert d.phase is Phase.AGAIN and d.game is not None and d.rules is not None
+    assert d.rules.outcome_after_move(d.game.board) == d.game.person
+
+
+def test_a_strong_robot_learns_which_of_its_moves_lost_a_game(tmp_path: Path) -> None:
+    """Afterwards `perfect` says it learned the moves that lost, and keeps them for the next game;
+    level 5 learns nothing."""
+    d = dialogue_at(Phase.LEVEL, tmp_path, rules=variant("misere"))
+    d.handle("perfect")
+    _lose_as_yellow(d)
     g = d.game
-    assert d.phase is Phase.AGAIN and g is not None
-    assert d.rules is not None and d.rules.outcome_after_move(g.board) == g.person
+    assert g is not None
     learned = len(g.engine.memory)
     assert learned >= 1
     looked = d.transcript.index("Baxter: Let me see where I went wrong.")
     assert d.transcript[looked + 1].startswith(f"Baxter: I see which of my moves lost this game ({learned})")
     d.handle("y")
     d.handle("5")  # level 5 does not learn
-    d.handle("you")
-    assert d.game is not None and d.game is not g and d.game.engine is g.engine
-    while d.phase is Phase.MOVE:
-        d.handle(str(d.game.board.history[-1][1]))
+    _lose_as_yellow(d)
+    assert d.game is not g and d.game.engine is g.engine
     assert len(g.engine.memory) == learned
+
+
+def test_what_the_robot_learned_outlives_the_session(tmp_path: Path) -> None:
+    """The moves that lost are kept beside the rules file and read back by the next session; a
+    memory file that cannot be read is said, and never written over."""
+    rules = variant("misere")
+    first = dialogue_at(Phase.LEVEL, tmp_path, rules=rules)
+    first.handle("perfect")
+    _lose_as_yellow(first)
+    assert first.game is not None
+    kept = LossMemory.read(tmp_path / "rules.memory.json", rules)
+    assert len(kept) == len(first.game.engine.memory) >= 1
+    assert len(LossMemory.read(tmp_path / "rules.memory.json", variant("standard"))) == 0  # other rules: none
+    second = dialogue_at(Phase.LEVEL, tmp_path, rules=variant("misere"))
+    second.handle("perfect")
+    second.handle("you")
+    assert second.game is not None and len(second.game.engine.memory) == len(kept)
+    assert second.game.engine.memory.losing(Board(rules.rows, rules.columns)) == kept.losing(Board(rules.rows, rules.columns))
+    assert f"Baxter: I remember {plural(len(kept), 'move')} that lost me earlier games of these rules." in second.transcript
+    broken = b'{"format": "c4drake.memory/1", "rules": '
+    (tmp_path / "rules.memory.json").write_bytes(broken)
+    third = dialogue_at(Phase.LEVEL, tmp_path, rules=variant("misere"))
+    third.handle("perfect")
+    _lose_as_yellow(third)
+    assert third.game is not None and len(third.game.engine.memory) >= 1
+    assert (f"Baxter: I cannot read what I learned from earlier games in {tmp_path / 'rules.memory.json'} "
+            "(not JSON (JSONDecodeError)), so I play without it.") in third.transcript
+    assert any(line.startswith("Baxter: I did not keep what I learned:") and line.endswith("so I leave it as it is.")
+               for line in third.transcript)
+    assert (tmp_path / "rules.memory.json").read_bytes() == broken
 
 
 def _threatens(board: Board, column: int) -> bool:

@@ -17,6 +17,7 @@ from c4drake.cli import main
 from c4drake.game.board import Board
 from c4drake.game.rules import RuleSet, standard
 from c4drake.learn.teacher import SimulatedTeacher, same_meaning
+from c4drake.search.memory import LossMemory
 from dialogue.conversation import Phase, Settings
 from dialogue.core import Dialogue
 from dialogue.library import Library, free_file, slug
@@ -240,3 +241,13 @@ def test_the_demo_saves_its_game_by_name_in_the_library(tmp_path: Path, capsys: 
     assert main(["games", "--json"]) == 0
     listed = json.loads(capsys.readouterr().out)
     assert [(g["name"], g["conditions"]) for g in listed] == [("Columns", 1), ("Columns 2", 1)]
+
+
+def test_what_a_game_taught_the_robot_lies_beside_it_and_is_no_game(tmp_path: Path) -> None:
+    folder = tmp_path / "games"
+    COLUMN.save(folder / "four-in-a-column.json")
+    memory = LossMemory()
+    memory.remember(Board(), 3)
+    memory.save(folder / "four-in-a-column.memory.json", COLUMN)
+    assert [g.path.name for g in Library(folder).games()] == ["four-in-a-column.json"]
+    assert Library(folder).unfinished(Library(folder).games()) == ([], [])

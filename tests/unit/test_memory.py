@@ -1,7 +1,11 @@
 """What a strong level learns from a lost game, checked against plain minimax."""
 from __future__ import annotations
 
+import json
 import time
+from pathlib import Path
+
+import pytest
 
 from c4drake.game.board import YELLOW, Board, other
 from c4drake.game.rules import RuleSet
@@ -94,3 +98,64 @@ def test_perfect_does_not_play_a_move_it_learned_loses() -> None:
     for column in board.legal_moves():  # every move learned: it still plays one
         engine.memory.remember(board, column)
     assert engine.choose(board, board.to_move(), level="perfect", time_limit=0.3).column in board.legal_moves()
+
+
+def test_the_memory_file_keeps_every_move_under_the_rules_it_was_proved_under(tmp_path: Path) -> None:
+    rules = variant("misere", 4, 5)
+    memory = LossMemory()
+    for moves, column in (("", 2), ("", 0), ("12", 4), ("1213", 1)):
+        memory.remember(Board.from_moves(moves, 4, 5), column)
+    path = tmp_path / "game.memory.json"
+    memory.save(path, rules)
+    back = LossMemory.read(path, RuleSet.from_dict(json.loads(rules.dumps())))  # the same rules, read again
+    assert len(back) == len(memory) == 4
+    for moves in ("", "12", "1213", "1"):
+        board = Board.from_moves(moves, 4, 5)
+        assert back.losing(board) == memory.losing(board)
+    renamed = RuleSet(rules.conditions, 4, 5, extra={"name": "my misère"})
+    assert len(LossMemory.read(path, renamed)) == 4  # the name is not the rules
+    assert len(LossMemory.read(path, variant("standard", 4, 5))) == 0
+    merged = LossMemory()
+    merged.remember(Board.from_moves("3", 4, 5), 3)
+    merged.update(back)
+    assert len(merged) == 5
+
+
+@pytest.mark.parametrize(("text", "why"), [
+    ("[1, 2", "not JSON"),
+    ('{"format": "c4drake.progress/1"}', "not a c4drake.memory/1 file"),
+    ("NO_LIST", "missing or of the wrong kind"),
+    ("NO_COLUMNS", "missing or of the wrong kind"),
+])
+def test_a_memory_file_that_cannot_be_read_says_why(tmp_path: Path, text: str, why: str) -> None:
+    rules = variant("misere", 4, 5)
+    memory = LossMemory()
+    memory.remember(Board(4, 5), 1)
+    path = tmp_path / "game.memory.json"
+    memory.save(path, rules)
+    good = json.loads(path.read_text())
+    if text == "NO_LIST":
+        text = json.dumps({"format": good["format"], "rules": good["rules"]})
+    if text == "NO_COLUMNS":
+        text = json.dumps({**good, "lost": [{"board": good["lost"][0]["board"]}]})
+    path.write_text(text)
+    with pytest.raises(ValueError, match=why):
+        LossMemory.read(path, rules)
+
+
+@pytest.mark.parametrize(("board", "columns", "why"), [
+    (["Y....", ".....", ".....", "....."], [1], "a board: "),
+    ([".....", ".....", ".....", "....."], [7], "a move that cannot be played"),
+])
+def test_a_memory_file_with_an_impossible_board_or_move_is_refused(tmp_path: Path, board: list[str],
+                                                                   columns: list[int], why: str) -> None:
+    rules = variant("misere", 4, 5)
+    memory = LossMemory()
+    memory.remember(Board(4, 5), 1)
+    path = tmp_path / "game.memory.json"
+    memory.save(path, rules)
+    data = json.loads(path.read_text())
+    data["lost"] = [{"board": board, "columns": columns}]
+    path.write_text(json.dumps(data))
+    with pytest.raises(ValueError, match=why):
+        LossMemory.read(path, rules)
