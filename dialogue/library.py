@@ -20,6 +20,7 @@ from typing import Any
 
 from c4drake.game.board import Board
 from c4drake.game.rules import RuleSet
+from c4drake.game.storage import why_unwritten
 from c4drake.game.words import article, line_name, number_word
 from c4drake.search.memory import SUFFIX as MEMORY
 
@@ -133,7 +134,7 @@ def writable(folder: Path) -> str | None:
         probe.write_bytes(b"")
         probe.unlink()
     except OSError as e:
-        return e.strerror or str(e)
+        return why_unwritten(e, folder)
     return None
 
 

@@ -15,6 +15,7 @@ import cv2
 import numpy as np
 
 from c4drake.game.board import Board
+from c4drake.game.storage import why_unwritten
 
 from .body import Body
 from .text import board_text, side_by_side
@@ -59,7 +60,7 @@ def write_png(path: Path, image_rgb: np.ndarray) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_bytes(data.tobytes())
     except OSError as e:
-        raise OSError(e.errno, f"cannot write {path}: {e.strerror or e}") from None
+        raise OSError(e.errno, f"cannot write {path}: {why_unwritten(e, path.parent)}") from None
 
 
 class Pictures:

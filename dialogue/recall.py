@@ -16,6 +16,9 @@ from c4drake.game.words import plural
 from c4drake.search.memory import SUFFIX, LossMemory
 
 
+_NOTHING_THERE = (FileNotFoundError, NotADirectoryError)  # no such file, or no such folder to hold one
+
+
 def memory_path(rules_path: Path) -> Path:
     return beside(rules_path, SUFFIX)
 
@@ -27,7 +30,7 @@ def recall(rules: RuleSet, rules_path: Path | None) -> tuple[LossMemory, str | N
     path = memory_path(rules_path)
     try:
         memory = LossMemory.read(path, rules)
-    except FileNotFoundError:
+    except _NOTHING_THERE:
         return LossMemory(), None
     except (OSError, ValueError) as e:
         return LossMemory(), (f"I cannot read what I learned from earlier games in {path} "
@@ -43,7 +46,7 @@ def keep(memory: LossMemory, rules: RuleSet, rules_path: Path) -> str | None:
     path = memory_path(rules_path)
     try:
         memory.update(LossMemory.read(path, rules))
-    except FileNotFoundError:
+    except _NOTHING_THERE:
         pass
     except (OSError, ValueError) as e:
         return f"I did not keep what I learned: {path} holds something I cannot read ({_why(e)}), so I leave it as it is."

@@ -15,6 +15,18 @@ from pathlib import Path
 from typing import Any
 
 
+def why_unwritten(e: OSError, folder: Path) -> str:
+    """Why nothing could be written in ``folder``, in words: a file standing where a folder must be
+    is named (the system says only 'File exists' or 'Not a directory')."""
+    try:
+        for step in reversed((folder, *folder.parents)):
+            if step.exists() and not step.is_dir():
+                return f"{step} is a file, not a folder"
+    except OSError:
+        pass
+    return str(e.strerror or e)
+
+
 def write_text(path: str | Path, text: str) -> None:
     """Replace ``path``'s contents with ``text`` atomically, checked by reading it back."""
     path = Path(path)
@@ -24,7 +36,7 @@ def write_text(path: str | Path, text: str) -> None:
             raise IsADirectoryError(21, "Is a directory", str(path))
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     except OSError as e:
-        raise OSError(e.errno, f"cannot write {path}: {e.strerror or e}") from None
+        raise OSError(e.errno, f"cannot write {path}: {why_unwritten(e, path.parent)}") from None
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)

@@ -356,6 +356,28 @@ def test_what_the_robot_learned_outlives_the_session(tmp_path: Path) -> None:
     assert (tmp_path / "rules.memory.json").read_bytes() == broken
 
 
+def test_what_the_robot_learned_waits_for_a_file_the_rules_can_go_in(tmp_path: Path) -> None:
+    """Where the rules' file cannot be written, the lost game's lesson is said to be lost there, and is
+    kept beside the file the person then saves the game to."""
+    (tmp_path / "data").write_text("")  # a file where the rules' folder should be
+    settings = Settings(rules_path=tmp_path / "data" / "rules.json", pictures=False, time_limit=0.05, seed=0)
+    rules = variant("misere")
+    d = Dialogue(FakeBody(), settings, lambda _text: None, rules=rules)
+    d.start()
+    while d.phase is not Phase.LEVEL:
+        d.handle(truthful(d))
+    d.handle("perfect")
+    _lose_as_yellow(d)
+    assert d.game is not None and len(d.game.engine.memory) >= 1
+    assert ("Baxter: I could not keep what I learned from this game (cannot write "
+            f"{tmp_path / 'data' / 'rules.memory.json'}: {tmp_path / 'data'} is a file, not a folder).") in d.transcript
+    elsewhere = tmp_path / "kept.json"
+    d.handle(f"save to {elsewhere}")
+    assert RuleSet.load(elsewhere).dumps() == rules.dumps()
+    kept = LossMemory.read(tmp_path / "kept.memory.json", rules)
+    assert len(kept) == len(d.game.engine.memory)
+
+
 def _threatens(board: Board, column: int) -> bool:
     """Whether yellow's chip in ``column`` leaves yellow a win on its next move (standard rules)."""
     rules, after = standard(), board.copy()

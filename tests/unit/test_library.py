@@ -147,6 +147,8 @@ def test_where_nothing_can_be_saved_the_robot_says_so_and_goes_on(blocked: str, 
     d = session(settings, Person(COLUMN, games=1))
     said = "\n".join(d.transcript)
     assert "I could not save what you taught me (cannot write " in said
+    if blocked == "data directory is a file":
+        assert f"{tmp_path / 'data'} is a file, not a folder)" in said
     assert "type 'save to FILE' to keep it somewhere else, for example 'save to " in said
     assert "I saved" not in said and "next time I will offer" not in said
     assert "Since I could not save it, what you taught me this time is lost when I stop." in said \
