@@ -15,7 +15,6 @@ from c4drake.game.storage import beside
 from c4drake.game.words import plural
 from c4drake.search.memory import SUFFIX, LossMemory
 
-
 _NOTHING_THERE = (FileNotFoundError, NotADirectoryError)  # no such file, or no such folder to hold one
 
 
