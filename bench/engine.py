@@ -292,6 +292,7 @@ FAMILIES: dict[str, RuleSet] = {
     "house": RuleSet(standard().conditions + [Condition("square", SQUARE)]),
     "misere": RuleSet(_lines(4, losers=True)),
 }
+NAME_WIDTH = max(map(len, FAMILIES)) + 1  # a family's name column in the tables, with a space after
 REFERENCE_EMPTY = 17  # the plain reference search takes seconds up to about this many empty cells
 
 
@@ -364,7 +365,7 @@ def nodes(names: list[str], count: int, chips: tuple[int, int], cap: float, chec
                 if (a.value, a.plies, a.best_moves) != reference_solve(rules, board, player):
                     bad += 1
                     print(f"   MISMATCH {name} {moves}")
-        print(f"  {name:8s} solved {solved:3d}/{count} (value proved: {proved:3d}): median"
+        print(f"  {name:{NAME_WIDTH}s}solved {solved:3d}/{count} (value proved: {proved:3d}): median"
               f" {statistics.median(times):6.3f} s, max {max(times):6.3f} s (unsolved count as {cap:g}),"
               f" {sum(node_counts):11d} nodes in all"
               + (f"; {checked} checked against the reference, {bad} wrong" if check else ""), flush=True)
@@ -386,9 +387,9 @@ def family_matches(names: list[str], levels: list[Level], games: int, limit: flo
                                     min(per, games - job[2] * per), limit, seed * 1000 + job[2])
                    for job in jobs if games - job[2] * per > 0}
         results = {job: f.result() for job, f in futures.items()}
-    print(f"  {'family':8s}" + "".join(f"{str(level):>22s}" for level in levels))
+    print(f"  {'family':{NAME_WIDTH}s}" + "".join(f"{str(level):>22s}" for level in levels))
     for name in names:
-        row = f"  {name:8s}"
+        row = f"  {name:{NAME_WIDTH}s}"
         for level in levels:
             rs = [r for job, r in results.items() if job[:2] == (name, level)]
             w, l_, d, f = (sum(getattr(r, k) for r in rs) for k in ("wins", "losses", "draws", "forced"))
