@@ -12,9 +12,15 @@ it gets as far as yellow's 4 after "013311"). After a lost game
 moves lost; each one proved is refuted at once the next time the position is
 met (the strong levels' check before they play a move). Knowing that 1 lost
 is not knowing what holds: the next game played 5, which lost as well (only 3
-holds). So the time left after the walk goes to the other moves in the
-earliest position where a move was proved lost, and those proved lost are
-remembered too.
+holds). So the walk studies every other move in
+the position it reached last, and remembers those proved lost; where every
+move there is, the position is lost, and so is the move that led to it (the
+opponent's reply refuted it), often far sooner than a proof of that move
+alone: in house's "65335512253535" (yellow lost) no 30 s check settles
+yellow's 5 after "6533", while every yellow move after "653355" is proved
+lost in under 6 s. With 60 s for each game, the walk now ends at "6533"
+knowing 0, 1, 4 and 5 lost there, and at "0133" knowing 1, 2, 5 and 6: the
+next game plays 3 in both (only 3 holds after "0133").
 
 What was learned is kept beside the game's rules file (:data:`SUFFIX`), so
 that it outlives the session: a file of its own, since the rules file holds
@@ -63,14 +69,22 @@ class LossMemory:
         """Note that ``column`` loses on ``board``."""
         self._lost.setdefault(board.copy(), set()).add(column)
 
+    def lost(self, board: Board) -> bool:
+        """Whether every move on ``board`` is proved to lose: the position itself is lost."""
+        moves = board.legal_moves()
+        return bool(moves) and self.losing(board).issuperset(moves)
+
     def learn(self, rules: RuleSet, loses: Loses, game: Board, side: int, until: float) -> int:
-        """From the end of the lost ``game`` back, each of ``side``'s moves that ``loses`` proves
-        lost (each proof on the time left before ``until``) is remembered; the walk stops at the
-        first move not proved so, since proofs only get harder further back. Returns how many
-        moves were learned, with those of :meth:`study` in the earliest such position."""
+        """From the end of the lost ``game`` back, each of ``side``'s moves proved lost is
+        remembered, and the walk stops at the first move not proved so, since proofs only get
+        harder further back. A move is proved lost in one of two ways, each on half the time left
+        before ``until``: every move in the position the reply reached is proved lost
+        (:meth:`study`: the reply refuted it), or ``loses`` proves it alone. What time is left
+        at the end goes to the study of the earliest position where a move was proved lost.
+        Returns how many moves were learned, those of the studies with them."""
         board = game.copy()
         learned = 0
-        earliest: Board | None = None
+        earliest: Board | None = None  # the earliest position where side's move is proved lost
         while board.history:
             row, column = board.history[-1]
             mine = int(board.grid[row, column]) == side
@@ -81,16 +95,25 @@ class LossMemory:
             left = until - time.perf_counter()
             if left <= 0:
                 break
-            if not (outcome == other(side) if outcome is not None else loses(board, side, column, left)):
+            if outcome is None and earliest is not None:  # first the position the reply reached
+                learned += self.study(loses, earliest, side, time.perf_counter() + left / 2, whole=True)
+            refuted = earliest is not None and self.lost(earliest)
+            share = (until - time.perf_counter()) / (1 if earliest is None else 2)  # the rest: a last study
+            if not (refuted or (outcome == other(side) if outcome is not None else
+                                loses(board, side, column, share))):
                 break
             self.remember(board, column)
             earliest = board.copy()
             learned += 1
-        return learned + (self.study(loses, earliest, side, until) if earliest is not None else 0)
+        if earliest is not None:
+            learned += self.study(loses, earliest, side, until)
+        return learned
 
-    def study(self, loses: Loses, board: Board, side: int, until: float) -> int:
+    def study(self, loses: Loses, board: Board, side: int, until: float, whole: bool = False) -> int:
         """Check ``side``'s moves on ``board`` not known to lose yet, sharing the time left before
-        ``until`` among them; remember those proved lost. Returns how many were."""
+        ``until`` among them; remember those proved lost. With ``whole`` it stops at the first
+        move not proved lost: the question is whether the position is lost. Returns how many
+        were proved."""
         found = 0
         columns = [c for c in board.legal_moves() if c not in self.losing(board)]
         for k, column in enumerate(columns):
@@ -100,6 +123,8 @@ class LossMemory:
             if loses(board, side, column, left / (len(columns) - k)):
                 self.remember(board, column)
                 found += 1
+            elif whole:
+                break
         return found
 
     # -- the file ---------------------------------------------------------

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -71,8 +72,9 @@ def test_a_lost_game_teaches_every_move_that_lost_it_and_no_other() -> None:
 
 def test_the_walk_back_stops_at_a_move_that_did_not_lose() -> None:
     """Red's 1 after yellow's 1 keeps the draw; its 2 after "112" throws away a win (yellow's 3
-    then makes an open row of three), its 0 then blocks one end: the last two are learned, and
-    in "112", where red first went wrong, every other move that loses there too."""
+    then makes an open row of three), its 0 then blocks one end: the last two are learned, with
+    every move after "11223" (all lose: the row of three refutes red's 2), and in "112", where
+    red first went wrong, every other move that loses there too."""
     rules = variant("standard", 4, 5)
     game = Board.from_moves("1122304", 4, 5)
     red = other(YELLOW)
@@ -81,11 +83,38 @@ def test_the_walk_back_stops_at_a_move_that_did_not_lose() -> None:
     wrong = Board.from_moves("112", 4, 5)
     losing = {c for c in wrong.legal_moves() if _loses(rules, wrong, red, c)}
     assert 2 in losing and len(losing) < len(wrong.legal_moves())
+    refuted = Board.from_moves("11223", 4, 5)
+    assert all(_loses(rules, refuted, red, c) for c in refuted.legal_moves())
     memory = LossMemory()
-    assert memory.learn(rules, Engine(rules).loses, game, red, time.perf_counter() + 30) == 1 + len(losing)
+    learned = memory.learn(rules, Engine(rules).loses, game, red, time.perf_counter() + 30)
     assert memory.losing(wrong) == losing
-    assert memory.losing(Board.from_moves("11223", 4, 5)) == {0}
+    assert memory.losing(refuted) == set(refuted.legal_moves()) and memory.lost(refuted)
+    assert learned == len(memory) == len(refuted.legal_moves()) + len(losing)
     assert memory.losing(Board.from_moves("1", 4, 5)) == frozenset()
+
+
+def test_a_move_no_check_settles_is_learned_from_the_position_the_reply_reached() -> None:
+    """Where the check cannot settle red's 2 after "112" (as a 2 s check cannot in a big
+    position), it is still learned, since every red move after yellow's reply is proved lost;
+    where one of those is not settled either, the walk stops there and learns no move before."""
+    rules = variant("standard", 4, 5)
+    game = Board.from_moves("1122304", 4, 5)
+    red = other(YELLOW)
+    wrong, refuted = Board.from_moves("112", 4, 5), Board.from_moves("11223", 4, 5)
+    engine = Engine(rules)
+
+    def unsettled(*moves: tuple[Board, int]) -> Callable[[Board, int, int, float], bool | None]:
+        def loses(board: Board, player: int, column: int, limit: float) -> bool | None:
+            return None if (board, column) in moves else engine.loses(board, player, column, limit)
+        return loses
+
+    memory = LossMemory()
+    memory.learn(rules, unsettled((wrong, 2)), game, red, time.perf_counter() + 30)
+    assert 2 in memory.losing(wrong) and memory.lost(refuted)
+    memory = LossMemory()
+    memory.learn(rules, unsettled((wrong, 2), (refuted, 4)), game, red, time.perf_counter() + 30)
+    assert memory.losing(wrong) == frozenset()
+    assert memory.losing(refuted) == set(refuted.legal_moves()) - {4}
 
 
 def test_perfect_does_not_play_a_move_it_learned_loses() -> None:
