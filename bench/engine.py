@@ -399,7 +399,7 @@ def family_matches(names: list[str], levels: list[Level], games: int, limit: flo
         for game in r.lost:
             print(f"  lost: {level} on {name} as {game}")
         if r.learned:
-            print(f"  learned: {level} on {name}, {r.learned} moves proved to have lost")
+            print(f"  learned: {level} on {name}, {r.learned} losing moves learned")
     print(f"  ({time.perf_counter() - t0:.0f} s wall)")
 
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import time
 
 from c4drake.game.board import NAME, RED, YELLOW, other
-from c4drake.game.words import read_number
+from c4drake.game.words import plural, read_number
 from c4drake.game_runner import seen_drop
 from c4drake.search.engine import Choice, Engine
 from c4drake.search.explain import verdict
@@ -333,8 +333,8 @@ def game_over(d: Conversation) -> None:
         d.robot("Let me see where I went wrong.")
         until = time.perf_counter() + LEARN_MOVES * d.settings.time_limit
         learned = g.engine.memory.learn(d.rules, g.engine.loses, g.board, g.robot, until)
-        d.robot(f"I see which of my moves lost this game ({learned}); I will not play them again in those "
-                "positions." if learned else "I could not prove in time which of my moves lost it.")
+        d.robot(f"I found {plural(learned, 'losing move')} in the positions of this game; I will not play "
+                "them again there." if learned else "I could not prove in time which of my moves lost it.")
         if learned:
             d.keep_memory()
     d.games_played += 1

@@ -6,8 +6,9 @@ opening moves drawn uniformly at random (from the seed), so that two
 deterministic levels do not replay one game. A lost game counts as *forced*
 when the engine proves that the position after the opening moves was already
 lost for A's side: no level could have saved it. `perfect` learns from each
-game it loses (:mod:`c4drake.search.memory`): the moves proved to have lost it
-are not played again in those positions, so a win found against it is not repeated.
+game it loses (:mod:`c4drake.search.memory`): the moves proved to have lost it,
+and the other losing moves found in its positions, are not played again there,
+so a win found against it is not repeated.
 """
 from __future__ import annotations
 
@@ -36,7 +37,7 @@ class MatchResult:
     games: int = 0
     forced: int = 0
     lost: list[str] = field(default_factory=list)  # "yellow: 3344..." per lost game, for reading
-    learned: int = 0  # A's moves proved, after its lost games, to have lost them (levels that learn)
+    learned: int = 0  # losing moves A learned from its lost games, in their positions (levels that learn)
 
     def to_json(self) -> dict[str, int]:
         d = asdict(self)

@@ -318,7 +318,8 @@ def test_a_strong_robot_learns_which_of_its_moves_lost_a_game(tmp_path: Path) ->
     learned = len(g.engine.memory)
     assert learned >= 1
     looked = d.transcript.index("Baxter: Let me see where I went wrong.")
-    assert d.transcript[looked + 1].startswith(f"Baxter: I see which of my moves lost this game ({learned})")
+    assert d.transcript[looked + 1] == (f"Baxter: I found {plural(learned, 'losing move')} in the positions "
+                                        "of this game; I will not play them again there.")
     d.handle("y")
     d.handle("5")  # level 5 does not learn
     _lose_as_yellow(d)
