@@ -12,10 +12,10 @@ it gets as far as yellow's 4 after "013311"). After a lost game
 moves lost; each one proved is refuted at once the next time the position is
 met (the strong levels' check before they play a move). Knowing that 1 lost
 is not knowing what holds: the next game played 5, which lost as well (only 3
-holds). So the walk studies every other move in
-the position it reached last, and remembers those proved lost; where every
-move there is, the position is lost, and so is the move that led to it (the
-opponent's reply refuted it), often far sooner than a proof of that move
+holds). So at each of the robot's moves the walk studies the other moves in
+the position the opponent's reply reached, and remembers those proved lost;
+where every move there is, the position is lost, and so is the move that led
+to it (the reply refuted it), often far sooner than a proof of that move
 alone: in house's "65335512253535" (yellow lost) no 30 s check settles
 yellow's 5 after "6533", while every yellow move after "653355" is proved
 lost in under 6 s. With 60 s for each game, the walk now ends at "6533"
@@ -95,7 +95,9 @@ class LossMemory:
             left = until - time.perf_counter()
             if left <= 0:
                 break
-            if outcome is None and earliest is not None:  # first the position the reply reached
+            # the walk stops at the first move it does not prove, so earliest is the position the
+            # reply to this move reached: where every move there loses, so does this one
+            if outcome is None and earliest is not None:
                 learned += self.study(loses, earliest, side, time.perf_counter() + left / 2, whole=True)
             refuted = earliest is not None and self.lost(earliest)
             share = (until - time.perf_counter()) / (1 if earliest is None else 2)  # the rest: a last study
