@@ -95,14 +95,16 @@ class LossMemory:
             left = until - time.perf_counter()
             if left <= 0:
                 break
-            # the walk stops at the first move it does not prove, so earliest is the position the
-            # reply to this move reached: where every move there loses, so does this one
-            if outcome is None and earliest is not None:
+            if outcome is not None:  # the game's last move, which lost it on the spot
+                proved = outcome == other(side)
+            elif earliest is None:
+                proved = bool(loses(board, side, column, left))
+            else:
+                # the walk stops at the first move it does not prove, so earliest is the position the
+                # reply to this move reached: where every move there loses, so does this one
                 learned += self.study(loses, earliest, side, time.perf_counter() + left / 2, whole=True)
-            refuted = earliest is not None and self.lost(earliest)
-            share = (until - time.perf_counter()) / (1 if earliest is None else 2)  # the rest: a last study
-            if not (refuted or (outcome == other(side) if outcome is not None else
-                                loses(board, side, column, share))):
+                proved = self.lost(earliest) or bool(loses(board, side, column, (until - time.perf_counter()) / 2))
+            if not proved:
                 break
             self.remember(board, column)
             earliest = board.copy()

@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import json
 import time
-from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -11,7 +10,7 @@ import pytest
 from c4drake.game.board import YELLOW, Board, other
 from c4drake.game.rules import RuleSet
 from c4drake.search.engine import Engine
-from c4drake.search.memory import LossMemory
+from c4drake.search.memory import Loses, LossMemory
 from c4drake.search.reference import random_positions, reference_solve, variant
 
 
@@ -103,7 +102,7 @@ def test_a_move_no_check_settles_is_learned_from_the_position_the_reply_reached(
     wrong, refuted = Board.from_moves("112", 4, 5), Board.from_moves("11223", 4, 5)
     engine = Engine(rules)
 
-    def unsettled(*moves: tuple[Board, int]) -> Callable[[Board, int, int, float], bool | None]:
+    def unsettled(*moves: tuple[Board, int]) -> Loses:
         def loses(board: Board, player: int, column: int, limit: float) -> bool | None:
             return None if (board, column) in moves else engine.loses(board, player, column, limit)
         return loses
