@@ -18,9 +18,12 @@ where every move there is, the position is lost, and so is the move that led
 to it (the reply refuted it), often far sooner than a proof of that move
 alone: in house's "65335512253535" (yellow lost) no 30 s check settles
 yellow's 5 after "6533", while every yellow move after "653355" is proved
-lost in under 6 s. With 60 s for each game, the walk now ends at "6533"
-knowing 0, 1, 4 and 5 lost there, and at "0133" knowing 1, 2, 5 and 6: the
-next game plays 3 in both (only 3 holds after "0133").
+lost in under 6 s. How far the walk gets depends on the clock: one 60 s
+run ended knowing 1, 2, 5 and 6 lost after "0133" (the next game plays 3,
+the one move that holds), and 0, 1, 4 and 5 after "6533"; later runs on the
+same machine, slower, needed 90 s for the first, and in 60 s learned neither
+"0133"'s 1 nor "6533"'s 5 (the walk without the study learned "0133"'s 1 in
+those 60 s, and then played 5 there, which loses as well).
 
 What was learned is kept beside the game's rules file (:data:`SUFFIX`), so
 that it outlives the session: a file of its own, since the rules file holds
