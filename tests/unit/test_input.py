@@ -162,16 +162,50 @@ def test_a_ctrl_c_before_the_dialogue_starts_says_one_line(monkeypatch: pytest.M
     assert main(["games"]) == 130 and capsys.readouterr().err == "interrupted\n"
 
 
+# the robot's start-up held at its beginning until the Ctrl-C has come (the rest of it then runs as
+# always): with --known-board the start takes 1.5 s, and a test that sent its signal after the
+# first line could come too late on a loaded machine, when the dialogue rightly asks whether to stop
+HELD_START = """
+import signal, sys, time
+from c4drake import robot
+from c4drake.cli import main
+
+build = robot.Robot.__init__
+
+def held(self, *args, **kwargs):
+    came = []
+    handler = signal.getsignal(signal.SIGINT)
+
+    def noted(signum, frame):
+        came.append(True)
+        handler(signum, frame)
+
+    signal.signal(signal.SIGINT, noted)
+    print("building the robot", flush=True)
+    for _ in range(1200):
+        if came:
+            break
+        time.sleep(0.05)
+    signal.signal(signal.SIGINT, handler)
+    build(self, *args, **kwargs)
+
+robot.Robot.__init__ = held
+sys.exit(main(["play", "--known-board"]))
+"""
+
+
 @pytest.mark.drake
 def test_a_ctrl_c_while_the_robot_starts_says_one_line(tmp_path: Path) -> None:
-    """A real Ctrl-C (SIGINT) as the simulation starts: no traceback, exit 130."""
+    """A real Ctrl-C (SIGINT) while the simulated robot is built: no traceback, exit 130."""
     env = {**os.environ, "XDG_DATA_HOME": str(tmp_path)}
-    p = subprocess.Popen([sys.executable, "-m", "c4drake", "play", "--known-board"], stdin=subprocess.PIPE,
+    p = subprocess.Popen([sys.executable, "-c", HELD_START], stdin=subprocess.PIPE,
                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, text=True)
     assert "starting the simulation" in p.stdout.readline()
+    assert p.stdout.readline() == "building the robot\n"
     p.send_signal(signal.SIGINT)
-    _, err = p.communicate(timeout=120)
+    out, err = p.communicate(timeout=120)
     assert p.returncode == 130 and err == "interrupted\n", err
+    assert "Baxter:" not in out  # stopped before the dialogue began
 
 
 def test_the_robot_speaks_up_about_what_it_cannot_use(tmp_path: Path) -> None:
