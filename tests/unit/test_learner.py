@@ -136,6 +136,25 @@ def test_every_question_is_a_legal_board_built_from_the_demonstration() -> None:
     assert seen >= 4 and learner.unconfirmed() == []
 
 
+def test_a_moved_pattern_standing_on_the_other_colours_copy_says_which_colour_it_asks_about() -> None:
+    """A row moved up (and its colours swapped) stands on the demonstrated row: the question says
+    that the other colour's chips still make the pattern and which colour it asks about."""
+    truth = RuleSet([standard().conditions[0]])
+    demo = SimulatedTeacher(truth, seed=0).demonstrate(None)
+    learner = ConditionLearner(demo)
+    said = 0
+    while (q := learner.next_question()) is not None:
+        asked, other_colour = ("yellow", RED) if q.player == YELLOW else ("red", YELLOW)
+        moved = {"p1_translation", "colour"} & set(q.kinds)
+        if moved and truth.is_win(q.board, other_colour):
+            assert q.change.endswith(f"still make your pattern too: I am asking about {asked}'s"), q.change
+            said += 1
+        elif moved:
+            assert "still make your pattern" not in q.change, q.change
+        learner.answer(q, truth.is_win(q.board, q.player))
+    assert said >= 1
+
+
 def test_describe_result_and_example_board() -> None:
     truth = RuleSet([standard().conditions[1]])
     demo = SimulatedTeacher(truth, seed=0).demonstrate(None)
