@@ -15,11 +15,8 @@ from c4drake.learn.questions import Lesson
 
 def same_arrangement(demo: Board, lesson: Lesson) -> bool:
     """Whether the opponent's chips hold a shifted copy of all of the shown player's (two chips or more)."""
-    own, theirs = demo.chips(lesson.player), set(demo.chips(lesson.opponent))
-    if len(own) < 2 or len(theirs) < len(own):
-        return False
-    r0, c0 = min(own)
-    return any(all((r - r0 + rr, c - c0 + cc) in theirs for r, c in own) for rr, cc in theirs)
+    own = demo.chips(lesson.player)
+    return len(own) >= 2 and demo.holds_copy(lesson.opponent, own)
 
 
 def check_demonstration(demo: Board, known: RuleSet | None, lesson: Lesson) -> None:

@@ -178,6 +178,15 @@ class Board:
         mask = self.grid != EMPTY if player is None else self.grid == player
         return [(int(r), int(c)) for r, c in zip(*np.nonzero(mask))]
 
+    def holds_copy(self, player: int, cells: Sequence[tuple[int, int]]) -> bool:
+        """Whether ``player``'s chips make a shifted copy of the shape ``cells`` somewhere (the
+        learner asks whether a board shows the demonstrated shape in the other colour)."""
+        theirs = set(self.chips(player))
+        if not cells or len(theirs) < len(cells):
+            return False
+        r0, c0 = min(cells)
+        return any(all((r - r0 + rr, c - c0 + cc) in theirs for r, c in cells) for rr, cc in theirs)
+
     def to_move(self) -> int:
         """Whose turn it is if the board came from alternating play from yellow."""
         return YELLOW if self.count(YELLOW) == self.count(RED) else RED

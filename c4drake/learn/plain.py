@@ -13,24 +13,10 @@ from __future__ import annotations
 from itertools import chain
 from typing import Iterable, Iterator, Sequence
 
-import numpy as np
-
 from c4drake.game.board import NAME, RED, YELLOW, other
 from c4drake.learn.hypotheses import ANY, Cell
 from c4drake.learn.questions import Candidate, CountForm, Question, QuestionMaker, RedForm, ShiftForm
 from c4drake.learn.wording import cell_words, noun_at, shift_words
-
-
-def holds_shape(grid: np.ndarray, player: int, cells: Sequence[Cell]) -> bool:
-    """Whether ``player``'s chips in ``grid`` make the shape of ``cells`` somewhere on the board."""
-    shape = np.array(cells, dtype=int).reshape(-1, 2)
-    if not len(shape):
-        return False
-    shape = shape - shape.min(axis=0)
-    mine = grid == player
-    height, width = shape.max(axis=0) + 1
-    return any(mine[shape[:, 0] + dr, shape[:, 1] + dc].all()
-               for dr in range(grid.shape[0] - height + 1) for dc in range(grid.shape[1] - width + 1))
 
 
 class PlainQuestions(QuestionMaker):
@@ -127,7 +113,7 @@ class PlainQuestions(QuestionMaker):
                     words.append(f"I swapped the colours ({NAME[self.opponent]} now has "
                                  f"{NAME[self.player]}'s chips)")
                 change = " and ".join(words)
-                if holds_shape(made.board.grid, other(asked), self.own):
+                if made.board.holds_copy(other(asked), self.own):
                     # the chips under a moved pattern can make it again for the other player (a row
                     # moved up stands on a row): said, or a person takes that game as over already
                     change += (f". {NAME[other(asked)].capitalize()}'s chips still make your pattern too: "

@@ -100,3 +100,19 @@ def test_other_sizes():
         b.drop(4, RED)
     assert b.legal_moves() == [0, 1, 2, 3]
     assert np.count_nonzero(b.grid == EMPTY) == 16
+
+
+def test_holds_copy_is_any_shift_of_the_shape_onto_the_players_chips():
+    """Against every shift of the shape over the whole grid, on random boards and shapes."""
+    rng = random.Random(3)
+    found = 0
+    for _ in range(300):
+        b = random_board(rng, fill=rng.uniform(0.1, 0.7))
+        shape = rng.sample([(r, c) for r in range(3) for c in range(4)], rng.randint(1, 4))
+        for player in (YELLOW, RED):
+            shifts = [all(0 <= r + dr < 6 and 0 <= c + dc < 7 and b[r + dr, c + dc] == player for r, c in shape)
+                      for dr in range(-6, 7) for dc in range(-7, 8)]
+            assert b.holds_copy(player, shape) == any(shifts), (b.to_text(), shape, player)
+            found += any(shifts)
+    assert 50 < found < 550  # both answers are met often
+    assert not Board().holds_copy(YELLOW, [(0, 0)]) and not Board().holds_copy(YELLOW, [])
