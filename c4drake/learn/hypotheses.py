@@ -53,6 +53,10 @@ class Evaluation:
     high: np.ndarray
 
 
+# the most demonstrated chips a version space holds: it keeps a count for every subset of them (2^n)
+MAX_CHIPS = 18
+
+
 class VersionSpace:
     """Explicit H1 factor: mismatch counts over (T, W, S)."""
 
@@ -63,8 +67,8 @@ class VersionSpace:
         self.subject = subject  # the player whose pattern the demonstration shows
         self.cells = self.own + self.others
         self.n = len(self.cells)
-        if self.n > 18:
-            raise ValueError(f"the demonstration has {self.n} chips; I can learn from at most 18")
+        if self.n > MAX_CHIPS:
+            raise ValueError(f"the demonstration has {self.n} chips; I can learn from at most {MAX_CHIPS}")
         self.rows, self.columns = rows, columns
         self.n_own = len(self.own)
         self.own_mask = (1 << self.n_own) - 1

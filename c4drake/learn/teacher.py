@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.game.rules import Condition, Placement, RuleSet
+from c4drake.learn.hypotheses import MAX_CHIPS
 from c4drake.learn.questions import Lesson
 
 
@@ -48,6 +49,12 @@ def clean_demonstration(cond: Condition, anchor_cells: Placement, rows: int, col
                 return None
             board.drop(c, v)
     return board
+
+
+def learnable(board: Board | None) -> bool:
+    """Whether the robot can learn from ``board`` as a demonstration: a person it told so (a row
+    along the top needs 24 chips) shows the way somewhere else, or not at all."""
+    return board is not None and board.count(YELLOW) + board.count(RED) <= MAX_CHIPS
 
 
 def condition_terms(cond: Condition, rows: int, columns: int) -> set[tuple[int, int, int]]:
@@ -123,12 +130,15 @@ class SimulatedTeacher:
 
         Prefers a placement needing the fewest supporting chips (chosen at random
         among those) where nothing else of the truth holds, so the demonstration
-        shows one condition only.
+        shows one condition only; none that needs more chips than the robot learns from.
         """
         for cond, lesson, boards in self.uncovered(learned, asks):
             # a person shows a pattern where it needs the fewest supporting chips
             self.rng.shuffle(boards)
             boards.sort(key=lambda b: b.count(YELLOW) + b.count(RED))
+            boards = [b for b in boards if learnable(b)]
+            if not boards:
+                continue
             rest = RuleSet([c for c in self.truth.conditions if c is not cond], self.truth.rows, self.truth.columns)
             opponent = lesson.opponent
 
@@ -158,7 +168,7 @@ class SimulatedTeacher:
         for pl in cond.placements(rows, cols):
             own = frozenset((pl.anchor[0] + dr, pl.anchor[1] + dc) for dr, dc, k in cond.cells if k == "own")
             board = clean_demonstration(cond, pl, rows, cols, lesson.player) if own not in seen else None
-            if board is not None:
+            if learnable(board):
                 options.append(board)
         return self.rng.choice(options) if options else None
 

@@ -76,3 +76,20 @@ def test_confirm_compares_by_meaning() -> None:
     b = Condition("b", ((0, 0, "own"), (1, 0, "empty"), (2, 0, "empty")), low, (1,))
     assert same_meaning(a, b, 6, 7)  # the upper empty cell is implied by gravity
     assert not same_meaning(a, Condition("a", a.cells, "any", (1,)), 6, 7)
+
+
+def test_a_way_to_win_that_needs_more_chips_than_the_robot_can_learn_from_is_not_shown() -> None:
+    """A row that wins only along the top needs 24 chips: the teacher does not show it (the robot
+    would refuse it), and a whole session ends with what could be taught instead of an error."""
+    from c4drake.learn.hypotheses import MAX_CHIPS
+    from c4drake.learn.session import teach
+
+    row = ((0, 0, "own"), (0, 1, "own"), (0, 2, "own"), (0, 3, "own"))
+    top = Condition("top", row, tuple((5, c) for c in range(4)))
+    low = Condition("low", row, tuple((1, c) for c in range(4)))
+    teacher = SimulatedTeacher(RuleSet([top, low]), seed=0)
+    shown = teacher.show(None)
+    assert shown is not None and shown.board.count(YELLOW) + shown.board.count(RED) <= MAX_CHIPS
+    assert RuleSet([low]).is_win(shown.board, YELLOW)
+    learned, report = teach(SimulatedTeacher(RuleSet([top]), seed=0))
+    assert learned.conditions == [] and report["demonstrations"] == 0
