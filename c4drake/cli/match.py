@@ -7,17 +7,24 @@ moves drawn uniformly from the seed. Prints A's wins, losses and draws; with
 `{"wins": W, "losses": L, "draws": D, "games": N, "forced": F}`, F counting the
 lost games whose position after the opening moves the engine proved lost for
 A's side. Several `--rules` files print a table (with `--json`, one line per
-file, in order).
+file, in order). Where standard error is a terminal, one line there says how
+far the match has got.
 """
 from __future__ import annotations
 
 import argparse
 import json
+import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from c4drake.cli.args import positive_int, seconds, seed
 from c4drake.game.rules import RuleSet, standard
 from c4drake.search.levels import LEVEL_NAMES, parse_level
+
+if TYPE_CHECKING:
+    from c4drake.experiments.matches import MatchResult
 
 
 def two_levels(text: str) -> tuple[str | int, str | int]:
@@ -52,8 +59,11 @@ def _match(args: argparse.Namespace) -> int:
     rows = []
     for path in files:
         rules = RuleSet.load(path) if path is not None else standard()
-        res = play_match(rules, level_a, level_b, args.games, args.time, args.seed)
         name = path.name if path is not None else "standard"
+        res = play_match(rules, level_a, level_b, args.games, args.time, args.seed,
+                         progress=_progress(name, args.games) if sys.stderr.isatty() else None)
+        if sys.stderr.isatty():
+            print(file=sys.stderr)
         rows.append((name, res))
         if args.json:
             print(json.dumps(res.to_json()), flush=True)
@@ -68,3 +78,11 @@ def _match(args: argparse.Namespace) -> int:
         for game in res.lost:
             print(f"{'':{width}}  lost as {game}")
     return 0
+
+
+def _progress(name: str, games: int) -> Callable[[MatchResult], None]:
+    """One line on the terminal, written again after each game: where a long match has got to."""
+    def show(res: MatchResult) -> None:
+        print(f"\r{name}: game {res.games} of {games}: {res.wins} won, {res.losses} lost, {res.draws} drawn",
+              end="", file=sys.stderr, flush=True)
+    return show

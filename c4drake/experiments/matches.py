@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import random
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
 from c4drake.game.board import RED, YELLOW, Board, other
@@ -62,8 +63,10 @@ def lost_from_the_start(engine: Engine, board: Board, side: int, prove_time: flo
 
 
 def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, time_limit: float = 1.0,
-               seed: int = 0, prove_time: float = 180.0) -> MatchResult:
-    """``games`` games of ``level_a`` against ``level_b`` (see the module docstring)."""
+               seed: int = 0, prove_time: float = 180.0,
+               progress: Callable[[MatchResult], None] | None = None) -> MatchResult:
+    """``games`` games of ``level_a`` against ``level_b`` (see the module docstring); ``progress``
+    is given the result so far after each game (a match at 2 s a move takes many minutes)."""
     openings = random.Random(seed)
     engines = {"a": Engine(rules), "b": Engine(rules)}
     noise = {"a": random.Random(seed * 2 + 1), "b": random.Random(seed * 2 + 2)}
@@ -91,4 +94,6 @@ def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, 
                 engine = engines[key]
                 learned = engine.memory.learn(rules, engine.loses, played.board, side, time.perf_counter() + LEARN_TIME)
                 result.learned += learned if key == "a" else 0
+        if progress is not None:
+            progress(result)
     return result

@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import json
+import os
+import pty
 import subprocess
 import sys
 
@@ -41,6 +43,7 @@ def test_match_command_prints_one_json_line_per_rules_file(tmp_path) -> None:
            "--levels", "2,paper", "--games", "2", "--time", "0.1", "--seed", "3", "--json"]
     out = subprocess.run(cmd, capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
+    assert "game 1 of" not in out.stderr  # how far it has got: on a terminal only
     lines = [json.loads(line) for line in out.stdout.strip().splitlines()]
     assert len(lines) == 2 and lines[0] == lines[1]
     assert set(lines[-1]) == {"wins", "losses", "draws", "games", "forced"} and lines[-1]["games"] == 2
@@ -50,3 +53,25 @@ def test_match_command_prints_one_json_line_per_rules_file(tmp_path) -> None:
                 ["--levels", "2,3", "--games", "0"], ["--levels", "2,3", "--time", "nan"]):
         err = subprocess.run([sys.executable, "-m", "c4drake", "match", *bad], capture_output=True, text=True)
         assert err.returncode == 2 and "error: argument" in err.stderr and "Traceback" not in err.stderr
+
+
+def test_a_match_on_a_terminal_says_how_far_it_has_got(tmp_path) -> None:
+    path = tmp_path / "middle.json"
+    FIRST_TO_THE_MIDDLE.save(path)
+    terminal, stderr = pty.openpty()
+    cmd = [sys.executable, "-m", "c4drake", "match", "--rules", str(path), "--levels", "2,paper",
+           "--games", "3", "--time", "0.1", "--seed", "3", "--json"]
+    out = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=stderr, text=True, check=False)
+    os.close(stderr)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(terminal, 4096)
+        except OSError:  # the other end is closed: everything has been read
+            break
+        if not chunk:
+            break
+        shown += chunk
+    os.close(terminal)
+    assert out.returncode == 0 and json.loads(out.stdout.splitlines()[-1])["games"] == 3
+    assert all(f"middle.json: game {k} of 3: " in shown.decode() for k in (1, 2, 3)), shown
