@@ -245,7 +245,8 @@ class ConditionLearner:
         if (place := self.revision.place()) is not None:
             rows, cols = self.revision.offset_ranges()
             ar, ac = reading.anchor
-            where = place_words([ar + r for r in place.rows], [ac + c for c in place.columns],
+            where = place_words([ar + r for r in sorted(place.rows) if r in rows],
+                                [ac + c for c in sorted(place.columns) if c in cols],
                                 [ar + r for r in rows], [ac + c for c in cols])
         return describe(reading.cells, reading.anchor, reading.placement, reading.winners, self.lesson.player,
                         self.lesson.asks, where)

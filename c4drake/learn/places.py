@@ -7,7 +7,8 @@ columns", "anywhere but the bottom row", "in the two leftmost or the two
 rightmost columns"). A *place* here is a set of rows times a set of columns for
 the pattern's anchor, each set a union of at most two contiguous ranges; the
 four readings are the simplest of them. Offsets are counted from the
-demonstration's placement, so (0, 0) is always allowed.
+demonstration's placement, so (0, 0) is always allowed, and span every chip
+set's: a pattern shown on red chips can stand one row lower without them.
 
 Answers given while only the four readings were known may have been read
 wrongly (a "no" that came from the place may have been blamed on a chip), so
@@ -79,10 +80,13 @@ class PlaceSpace:
     """
 
     def __init__(self, row_offsets: range, column_offsets: range, chip_sets: list[int],
-                 chip_weights: list[float]) -> None:
+                 chip_weights: list[float], fits: list[tuple[range, range]] | None = None) -> None:
+        """``fits``: the offsets at which each chip set stays on the board (default: all)."""
         self.row_offsets, self.column_offsets = row_offsets, column_offsets
+        self.fits = fits or [(row_offsets, column_offsets)] * len(chip_sets)
         rows, cols = range_sets(row_offsets), range_sets(column_offsets)
         self.places = [Place(r, c) for r in rows for c in cols]
+        self.sizes = np.array([p.size for p in self.places])
         self.offsets = [(r, c) for r in row_offsets for c in column_offsets]
         self.index = {o: i for i, o in enumerate(self.offsets)}
         # allows[p, o]: place p allows offset o
@@ -93,6 +97,7 @@ class PlaceSpace:
         self.chip_sets = list(chip_sets)
         self.weight = np.array(chip_weights)[:, None] * place_weight[None, :]
         self.miss = np.zeros(self.weight.shape, dtype=np.int32)
+        self._reading: tuple[int, Place] | None = None  # reading()'s answer until the next record
         self.seen: set[Offset] = {(0, 0)}  # placements a board has shown, the demonstration's first
 
     def _allowing(self, found: list[set[Offset]]) -> np.ndarray:
@@ -110,6 +115,7 @@ class PlaceSpace:
         found = [where(s) for s in self.chip_sets]
         self.seen |= shown
         self.miss += (self._allowing(found) != yes)
+        self._reading = None
 
     @property
     def alive(self) -> np.ndarray:
@@ -118,14 +124,29 @@ class PlaceSpace:
     def reading(self) -> tuple[int, Place]:
         """The chip set and place with the fewest mismatches: the most plausible, then the
         simplest, then the one that allows fewest placements."""
-        ks, ps = np.nonzero(self.alive)
-        best = max(range(len(ks)), key=lambda i: (self.weight[ks[i], ps[i]], -self.places[ps[i]].size))
-        return self.chip_sets[ks[best]], self.places[ps[best]]
+        if self._reading is None:
+            ks, ps = np.nonzero(self.alive)
+            best = np.lexsort((self.sizes[ps], -self.weight[ks, ps]))[0]  # the first of the heaviest, then smallest
+            self._reading = self.chip_sets[ks[best]], self.places[ps[best]]
+        return self._reading
 
     def settled(self) -> bool:
-        """Whether every pair still standing has the same chips and allows the same placements."""
+        """Whether every pair still standing has the same chips and allows the same placements of
+        them (offsets where those chips would leave the board do not count)."""
         ks, ps = np.nonzero(self.alive)
-        return len(set(ks)) == 1 and len({(self.places[p].rows, self.places[p].columns) for p in ps}) == 1
+        if len(set(ks)) != 1:
+            return False
+        rows, cols = (frozenset(r) for r in self.fits[ks[0]])
+        return len({(self.places[p].rows & rows, self.places[p].columns & cols) for p in ps}) == 1
+
+    def splits_at_each_offset(self, standing: np.ndarray) -> np.ndarray:
+        """``split`` of a board that shows, at one offset and nowhere else, the pattern of the chip
+        sets ``standing`` marks (a bool per chip set): one figure per offset of ``offsets``."""
+        alive = self.alive
+        total = float(self.weight[alive].sum())
+        per_place = np.where(alive & standing[:, None], self.weight, 0.0).sum(axis=0)
+        yes = per_place @ self.allows
+        return np.minimum(yes, total - yes) / total
 
     def split(self, found: list[set[Offset]]) -> float:
         """How evenly (by weight, 0 to 0.5) a board on which chip set s stands at ``found[s]``

@@ -7,7 +7,10 @@ the statement the robot tests its conclusions one at a time, with boards that
 each test one ("Is this one a win too?"): first the place (the place space
 opens, :mod:`~c4drake.learn.places`; every earlier board is read again as
 evidence about places, the robot may ask to see the pattern somewhere else
-where it counts, and place questions follow until one place is left); then
+where it counts, and place questions follow until one place is left: each
+shows the pattern at a placement not tried yet, or the pattern of a likely
+smaller chip set with the reading's other chips turned the other colour,
+which tells a chip that matters from a place that does not count); then
 the answers the rest of the reading rests on, asked again (:class:`Rechecks`:
 one answer given wrongly makes a chip matter or not, an empty cell needed,
 a place or the winners wrong, and every question after it is built on that);
@@ -25,20 +28,23 @@ from typing import Callable, Protocol
 
 import numpy as np
 
-from c4drake.game.board import Board
+from c4drake.game.board import NAME, Board
 from c4drake.learn.answers import AnswerLog
 from c4drake.learn.composer import Composer
 from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, VersionSpace
 from c4drake.learn.places import Offset, Place, PlaceSpace
 from c4drake.learn.questions import Lesson, Question, ShiftForm, question
-from c4drake.learn.wording import shift_words
+from c4drake.learn.wording import cell_words, shift_words
 
 # chip sets kept beside the places: those at most CHIP_SLACK mismatches from the best, at most
 # MAX_CHIP_SETS of them (answers read with only four places in mind may have blamed a chip)
 CHIP_SLACK, MAX_CHIP_SETS = 2, 48
 # how often a person's answer is taken to be wrong, only to rank the answers worth asking again
 SLIP = 0.05
+# place questions may also show the pattern of the likeliest other chip sets still standing (the
+# reading's chips outside them turned to the other colour): this many, by weight
+OTHER_CHIP_SETS = 3
 
 
 class Reading(Protocol):
@@ -190,11 +196,10 @@ class Revision:
         _, empties, s = self.pattern(s)
         return self.learner.vs.offsets_matching(board, player, s, empties)
 
-    def offset_ranges(self) -> tuple[range, range]:
-        """Row and column offsets that keep the reading's pattern (and its empty cells) on the board."""
-        if self.places is not None:
-            return self.places.row_offsets, self.places.column_offsets
-        chips, empties, _ = self.pattern()
+    def offset_ranges(self, s: int | None = None) -> tuple[range, range]:
+        """Row and column offsets that keep chip set ``s``'s pattern (default: the reading's) and
+        the reading's empty cells on the board."""
+        chips, empties, _ = self.pattern(s)
         cells = list(chips) + empties
         rows, cols = self.learner.rows, self.learner.columns
         return (range(-min(r for r, _ in cells), rows - max(r for r, _ in cells)),
@@ -223,14 +228,20 @@ class Revision:
         made = self._made_at(offset)
         return None if made is None else made.board
 
-    def _made_at(self, offset: Offset):
+    def _made_at(self, offset: Offset, s: int | None = None):
+        """The board of ``board_at``; with chip set ``s``, the pattern of ``s`` with the reading's
+        other chips turned to the other colour (which tells a place from a chip)."""
         lr = self.learner
         chips, empties, _ = self.pattern()
+        if s is not None:
+            kept = self.pattern(s)[0]
+            turned = {lr.lesson.player: lr.lesson.opponent, lr.lesson.opponent: lr.lesson.player}
+            chips = {p: kept.get(p, turned[v]) for p, v in chips.items()} | kept
         dr, dc = offset
         clear = [(r + dr, c + dc) for r, c in empties]
         for variant in range(4):
             made = lr.composer.compose(chips, offset, clear, variant, player=lr.lesson.player)
-            if made is not None and self.where(made.board, lr.lesson.player) == {offset}:
+            if made is not None and self.where(made.board, lr.lesson.player, s) == {offset}:
                 return made
         return None
 
@@ -361,7 +372,6 @@ class Revision:
         place, with every board asked so far read again as evidence about both."""
         lr = self.learner
         self.places = None  # the offsets and the pattern are the version space's
-        rows, cols = self.offset_ranges()
         vs = lr.vs
         m = np.where(vs.allowed, vs.miss, np.iinfo(np.int16).max).min(axis=(0, 1))
         weight = vs.weight.max(axis=(0, 1))
@@ -370,7 +380,13 @@ class Revision:
         whole = {vs.own_mask, vs.full} & {int(s) for s in vs.S[vs.allowed.any(axis=(0, 1))]}
         near = {int(i) for i in np.nonzero(m <= m.min() + CHIP_SLACK)[0]} | whole  # S[i] == i
         order = sorted(near, key=lambda i: (i not in whole, m[i], -weight[i], i))[:MAX_CHIP_SETS]
-        self.places = PlaceSpace(rows, cols, [int(vs.S[i]) for i in order], [float(weight[i]) for i in order])
+        chip_sets = [int(vs.S[i]) for i in order]
+        # each chip set's own offsets: one with fewer chips goes where one with more would leave the
+        # board (a row over red chips can also stand on the bottom row, where the row alone may not count)
+        fits = [self.offset_ranges(c) for c in chip_sets]
+        rows = range(min(r.start for r, _ in fits), max(r.stop for r, _ in fits))
+        cols = range(min(c.start for _, c in fits), max(c.stop for _, c in fits))
+        self.places = PlaceSpace(rows, cols, chip_sets, [float(weight[i]) for i in order], fits)
         for q, yes in self.checks.counted():
             if self._place_evidence(q, yes):
                 self._record(q.board, q.player, yes)
@@ -385,25 +401,35 @@ class Revision:
             return None
         lr, places = self.learner, self.places
         best, best_key = None, None
-        for offset in places.offsets:
-            if offset in places.seen:
-                continue
-            made = self._made_at(offset)
+
+        def consider(offset: Offset, s: int | None) -> None:
+            nonlocal best, best_key
+            made = self._made_at(offset, s)
             if made is None:
-                continue
-            split = places.split([self.where(made.board, lr.lesson.player, s) for s in places.chip_sets])
+                return
+            split = places.split([self.where(made.board, lr.lesson.player, c) for c in places.chip_sets])
             if split <= 1e-12:
-                continue
-            far = min(abs(offset[0] - s[0]) + abs(offset[1] - s[1]) for s in places.seen)
-            key = (-round(split, 9), -far, offset)
+                return
+            far = min(abs(offset[0] - t[0]) + abs(offset[1] - t[1]) for t in places.seen)
+            key = (-round(split, 9), s is not None, -far, offset)
             if best_key is None or key < best_key:
-                best, best_key = (offset, made), key
+                best, best_key = (offset, s, made), key
+
+        for offset in places.offsets:
+            if offset not in places.seen:
+                consider(offset, None)
+        # the other chip sets' boards: built only for the few that would split best if the board
+        # showed their pattern and nothing else (building each one would cost seconds)
+        patterns = {c: self.pattern(c)[0] for c in places.chip_sets}
+        for offset, s in likely_others(places, self.chip_set(), patterns):
+            consider(offset, s)
         if best is None:
             return None
-        offset, made = best
-        return question(lr.lesson, ("p1_translation",), made, lr.lesson.player,
-                        f"I moved your pattern {shift_words(*offset) or 'back where you showed it'}",
-                        PlaceForm(frozenset({offset})))
+        offset, s, made = best
+        words = f"I moved your pattern {shift_words(*offset) or 'back where you showed it'}"
+        if s is not None:
+            words += turned_words(self.pattern()[0], patterns[s], offset, lr.lesson)
+        return question(lr.lesson, ("p1_translation",), made, lr.lesson.player, words, PlaceForm(frozenset({offset})))
 
     def shown_elsewhere(self, board: Board) -> bool:
         """The person showed the pattern somewhere else where it counts: that placement is allowed.
@@ -429,10 +455,38 @@ class Revision:
         return None if self.places is None else self.places.reading()[1]
 
 
+def likely_others(places: PlaceSpace, reading: int, patterns: dict[int, dict[tuple[int, int], int]]
+                  ) -> list[tuple[Offset, int]]:
+    """The boards worth building for the ``OTHER_CHIP_SETS`` heaviest chip sets still standing
+    besides the ``reading``'s: the offsets and chip sets whose pattern, shown there alone, would
+    split the pairs still standing best (``patterns``: each chip set's chips)."""
+    by_weight = sorted({int(k) for k in np.nonzero(places.alive)[0]}, key=lambda k: -float(places.weight[k].max()))
+    others = [places.chip_sets[k] for k in by_weight if places.chip_sets[k] != reading][:OTHER_CHIP_SETS]
+    ideal = []
+    for s in others:
+        standing = np.array([patterns[c].items() <= patterns[s].items() for c in places.chip_sets])
+        ideal += [(float(v), offset, s) for v, offset in zip(places.splits_at_each_offset(standing), places.offsets)]
+    return [(offset, s) for v, offset, s in sorted(ideal, key=lambda t: -t[0])[:OTHER_CHIP_SETS] if v > 1e-12]
+
+
+def turned_words(chips: dict[tuple[int, int], int], kept: dict[tuple[int, int], int], offset: Offset,
+                 lesson: Lesson) -> str:
+    """The words for the reading's ``chips`` not in ``kept`` turned the other colour, where the board
+    moved by ``offset`` has them (' and changed the red chip at row 2, column 3 into yellow')."""
+    words = ""
+    for colour, into in ((lesson.player, lesson.opponent), (lesson.opponent, lesson.player)):
+        cells = [(r + offset[0], c + offset[1]) for (r, c), v in chips.items() if v == colour and (r, c) not in kept]
+        if cells:
+            words += f" and changed the {NAME[colour]} chip{'s' if len(cells) > 1 else ''} at {cell_words(cells)} into {NAME[into]}"
+    return words
+
+
 def place_anchors(place: Place, anchor: tuple[int, int], rows: range, cols: range) -> str | tuple:
-    """A place as a rules file says it: "any" when it allows every placement, else the anchors."""
-    if place.rows == frozenset(rows) and place.columns == frozenset(cols):
+    """A place as a rules file says it, for a pattern that stays on the board at offsets ``rows`` x
+    ``cols``: "any" when it allows every such placement, else their anchors."""
+    if place.rows >= frozenset(rows) and place.columns >= frozenset(cols):
         return "any"
     ar, ac = anchor
-    return tuple((ar + dr, ac + dc) for dr in sorted(place.rows) for dc in sorted(place.columns))
+    return tuple((ar + dr, ac + dc) for dr in sorted(place.rows & frozenset(rows))
+                 for dc in sorted(place.columns & frozenset(cols)))
 

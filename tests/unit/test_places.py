@@ -81,3 +81,20 @@ def test_places_are_rows_times_columns_of_at_most_two_ranges() -> None:
     space.record(lambda s: {(0, 1)}, True, {(0, 1)})
     _, place = space.reading()
     assert place.allows((0, 1)) and not place.allows((0, 2)) and space.seen == {(0, 0), (0, 1), (0, 2)}
+
+
+@pytest.mark.parametrize(("name", "seed", "shown"), [
+    ("a row of four, all but the bottom row", 9, ["..YYYY.", "..RRRR."]),
+    ("a diagonal of three, a region", 10, [".....Y.", "....YR.", "...YRR."])])
+def test_a_place_is_told_from_a_chip_that_a_moved_board_left_out(name: str, seed: int, shown: list[str]) -> None:
+    """Shown on red chips, the pattern moved onto the bottom row without them is no win: a red chip
+    needed, or a row that does not count? Place questions also show the pattern with a chip turned
+    the other colour, so that both are tried (these demonstrations were learned wrong after 20
+    questions and three "no"s to the stated rule, when the place space held only the offsets of
+    the pattern with its red chips)."""
+    truth = RuleSet([PLACES[name]])
+    learned, report = teach(SimulatedTeacher(truth, seed=seed))
+    assert report["transcript"]["demonstrations"][0]["board"][-len(shown):] == shown
+    assert agreement(truth, learned, boards=10000, games=300, seed=seed).ok, learned.conditions[0].to_dict()
+    (entry,) = report["conditions"]
+    assert entry["confirmed"] and entry["questions"] <= 20
