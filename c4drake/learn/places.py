@@ -89,8 +89,10 @@ class PlaceSpace:
         self.sizes = np.array([p.size for p in self.places])
         self.offsets = [(r, c) for r in row_offsets for c in column_offsets]
         self.index = {o: i for i, o in enumerate(self.offsets)}
-        # allows[p, o]: place p allows offset o
-        self.allows = np.array([[p.allows(o) for o in self.offsets] for p in self.places], dtype=bool)
+        # allows[p, o]: place p allows offset o (its row set has o's row, its column set o's column)
+        in_rows = np.array([[r in s for r in row_offsets] for s in rows], dtype=bool)
+        in_cols = np.array([[c in s for c in column_offsets] for s in cols], dtype=bool)
+        self.allows = (in_rows[:, None, :, None] & in_cols[None, :, None, :]).reshape(len(self.places), len(self.offsets))
         place_weight = np.array([COMPLEXITY_WEIGHT[min(2, complexity(p.rows, row_offsets))]
                                  * COMPLEXITY_WEIGHT[min(2, complexity(p.columns, column_offsets))]
                                  for p in self.places])
