@@ -93,9 +93,9 @@ class PlaceSpace:
         in_rows = np.array([[r in s for r in row_offsets] for s in rows], dtype=bool)
         in_cols = np.array([[c in s for c in column_offsets] for s in cols], dtype=bool)
         self.allows = (in_rows[:, None, :, None] & in_cols[None, :, None, :]).reshape(len(self.places), len(self.offsets))
-        place_weight = np.array([COMPLEXITY_WEIGHT[min(2, complexity(p.rows, row_offsets))]
-                                 * COMPLEXITY_WEIGHT[min(2, complexity(p.columns, column_offsets))]
-                                 for p in self.places])
+        row_weight = np.array([COMPLEXITY_WEIGHT[min(2, complexity(r, row_offsets))] for r in rows])
+        column_weight = np.array([COMPLEXITY_WEIGHT[min(2, complexity(c, column_offsets))] for c in cols])
+        place_weight = np.outer(row_weight, column_weight).ravel()  # in the order of ``places``
         self.chip_sets = list(chip_sets)
         self.weight = np.array(chip_weights)[:, None] * place_weight[None, :]
         self.miss = np.zeros(self.weight.shape, dtype=np.int32)

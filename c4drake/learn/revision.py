@@ -415,8 +415,9 @@ class Revision:
             if best_key is None or key < best_key:
                 best, best_key = (offset, s, made), key
 
+        rows, cols = self.offset_ranges()  # where the reading's own pattern stays on the board
         for offset in places.offsets:
-            if offset not in places.seen:
+            if offset not in places.seen and offset[0] in rows and offset[1] in cols:
                 consider(offset, None)
         # the other chip sets' boards: built only for the few that would split best if the board
         # showed their pattern and nothing else (building each one would cost seconds)
