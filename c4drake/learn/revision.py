@@ -420,7 +420,7 @@ class Revision:
             if offset not in places.seen and offset[0] in rows and offset[1] in cols:
                 consider(offset, None)
         # the other chip sets' boards: built only for the few that would split best if the board
-        # showed their pattern and nothing else (building each one would cost seconds)
+        # showed their pattern and nothing else (a board for every chip set and offset would cost seconds)
         patterns = {c: self.pattern(c)[0] for c in places.chip_sets}
         for offset, s in likely_others(places, self.chip_set(), patterns):
             consider(offset, s)
