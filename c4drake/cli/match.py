@@ -57,12 +57,13 @@ def _match(args: argparse.Namespace) -> int:
     level_a, level_b = args.levels
     files = args.rules or [None]
     rows = []
+    terminal = sys.stderr.isatty()
     for path in files:
         rules = RuleSet.load(path) if path is not None else standard()
         name = path.name if path is not None else "standard"
         res = play_match(rules, level_a, level_b, args.games, args.time, args.seed,
-                         progress=_progress(name, args.games) if sys.stderr.isatty() else None)
-        if sys.stderr.isatty():
+                         progress=_progress(name, args.games) if terminal else None)
+        if terminal:
             print(file=sys.stderr)
         rows.append((name, res))
         if args.json:
