@@ -80,9 +80,10 @@ class LossMemory:
     def learn(self, rules: RuleSet, loses: Loses, game: Board, side: int, until: float) -> int:
         """From the end of the lost ``game`` back, each of ``side``'s moves proved lost is
         remembered, and the walk stops at the first move not proved so, since proofs only get
-        harder further back. A move is proved lost in one of two ways, each on half the time left
-        before ``until``: every move in the position the reply reached is proved lost
-        (:meth:`study`: the reply refuted it), or ``loses`` proves it alone. What time is left
+        harder further back. A move is proved lost in one of two ways: every move in the position
+        the reply reached is proved lost (:meth:`study`, on half the time left before ``until``:
+        the reply refuted it), or ``loses`` proves it alone (on half of what the study left; the
+        game's last move and the first one checked get the whole time left). What time is left
         at the end goes to the study of the earliest position where a move was proved lost.
         Returns how many moves were learned, those of the studies with them."""
         board = game.copy()
