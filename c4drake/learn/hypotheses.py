@@ -207,9 +207,17 @@ class VersionSpace:
     def offsets_matching(self, board: Board, player: int, s: int, empty: list[Cell]) -> set[tuple[int, int]]:
         """The offsets (from the demonstration's placement) at which the chips ``s`` hold what
         they need for ``player`` on ``board``, with the cells ``empty`` empty."""
+        return self.offsets_matching_each(board, player, [s], empty)[0]
+
+    def offsets_matching_each(self, board: Board, player: int, sets: list[int],
+                              empty: list[Cell]) -> list[set[tuple[int, int]]]:
+        """``offsets_matching`` for each chip set of ``sets``, the board read once for all."""
         M = self._match_masks(board, player, empty)
-        ii, jj = np.nonzero((int(s) & ~M) == 0)
-        return {(int(i) - (self.rows - 1), int(j) - (self.columns - 1)) for i, j in zip(ii, jj)}
+        out = []
+        for s in sets:
+            ii, jj = np.nonzero((int(s) & ~M) == 0)
+            out.append({(int(i) - (self.rows - 1), int(j) - (self.columns - 1)) for i, j in zip(ii, jj)})
+        return out
 
     def _subsets_of_any(self, masks: np.ndarray) -> np.ndarray:
         """[S]: whether chip set S is a subset of one of ``masks`` (those holding an own chip): the

@@ -21,7 +21,6 @@ reading.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Callable
 
 import numpy as np
 
@@ -75,8 +74,8 @@ class PlaceSpace:
     ``row_offsets`` x ``column_offsets``, with mismatch counts against the answers.
 
     ``chip_sets`` are the candidate sets of demonstrated chips that matter (bitmasks, as in
-    the version space) with their prior weights; ``where(s, board)`` gives the offsets at
-    which chip set ``s`` stands on a board (the board's own question, asked of each set).
+    the version space) with their prior weights; a board's evidence is, for each chip set, the
+    offsets at which it stands on the board (the board's own question, asked of each set).
     """
 
     def __init__(self, row_offsets: range, column_offsets: range, chip_sets: list[int],
@@ -100,36 +99,46 @@ class PlaceSpace:
         self.weight = np.array(chip_weights)[:, None] * place_weight[None, :]
         self.miss = np.zeros(self.weight.shape, dtype=np.int32)
         self._reading: tuple[int, Place] | None = None  # reading()'s answer until the next record
+        self._alive: np.ndarray | None = None  # alive's, likewise
         self.seen: set[Offset] = {(0, 0)}  # placements a board has shown, the demonstration's first
 
     def _allowing(self, found: list[set[Offset]]) -> np.ndarray:
         """[s, p]: whether place p allows an offset where chip set s stands (``found[s]``)."""
         out = np.zeros(self.weight.shape, dtype=bool)
+        rows: dict[frozenset[Offset], np.ndarray] = {}  # chip sets often stand at the same offsets
         for k, offsets in enumerate(found):
-            idx = [self.index[o] for o in offsets if o in self.index]
-            if idx:
-                out[k] = self.allows[:, idx].any(axis=1)
+            key = frozenset(o for o in offsets if o in self.index)
+            if key:
+                if key not in rows:
+                    rows[key] = self.allows[:, [self.index[o] for o in key]].any(axis=1)
+                out[k] = rows[key]
         return out
 
-    def record(self, where: Callable[[int], set[Offset]], yes: bool, shown: set[Offset]) -> None:
-        """A board was (``yes``) or was not a win; ``where(s)``: the offsets at which chip set s
+    def record(self, found: list[set[Offset]], yes: bool, shown: set[Offset]) -> None:
+        """A board was (``yes``) or was not a win; ``found[s]``: the offsets at which chip set s
         stands on it; ``shown``: where it shows the pattern as the robot reads it now."""
-        found = [where(s) for s in self.chip_sets]
         self.seen |= shown
         self.miss += (self._allowing(found) != yes)
-        self._reading = None
+        self._reading = self._alive = None
 
     @property
     def alive(self) -> np.ndarray:
-        return self.miss == self.miss.min()
+        """[s, p]: the pairs with the fewest mismatches (read-only)."""
+        if self._alive is None:
+            self._alive = self.miss == self.miss.min()
+            self._alive.flags.writeable = False
+        return self._alive
 
     def reading(self) -> tuple[int, Place]:
         """The chip set and place with the fewest mismatches: the most plausible, then the
         simplest, then the one that allows fewest placements."""
         if self._reading is None:
-            ks, ps = np.nonzero(self.alive)
-            best = np.lexsort((self.sizes[ps], -self.weight[ks, ps]))[0]  # the first of the heaviest, then smallest
-            self._reading = self.chip_sets[ks[best]], self.places[ps[best]]
+            alive = self.alive
+            heaviest = alive & (self.weight == self.weight[alive].max())
+            # the first (chip set, then place order) of the smallest of the heaviest
+            k, p = divmod(int(np.argmin(np.where(heaviest, self.sizes[None, :], np.iinfo(np.int64).max))),
+                          len(self.places))
+            self._reading = self.chip_sets[k], self.places[p]
         return self._reading
 
     def settled(self) -> bool:

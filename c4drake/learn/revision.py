@@ -196,6 +196,13 @@ class Revision:
         _, empties, s = self.pattern(s)
         return self.learner.vs.offsets_matching(board, player, s, empties)
 
+    def where_each(self, board: Board, player: int) -> list[set[Offset]]:
+        """``where`` for each chip set of the place space, the board read once for all."""
+        sets = self.places.chip_sets if self.places is not None else []
+        if player != self.learner.lesson.player:
+            return [set() for _ in sets]
+        return self.learner.vs.offsets_matching_each(board, player, sets, self.pattern()[1])
+
     def offset_ranges(self, s: int | None = None) -> tuple[range, range]:
         """Row and column offsets that keep chip set ``s``'s pattern (default: the reading's) and
         the reading's empty cells on the board."""
@@ -357,7 +364,7 @@ class Revision:
 
     def _record(self, board: Board, player: int, yes: bool) -> None:
         assert self.places is not None
-        self.places.record(lambda s: self.where(board, player, s), yes, self.where(board, player))
+        self.places.record(self.where_each(board, player), yes, self.where(board, player))
 
     def open_places(self) -> None:
         """The place space (see ``_open``); the budget grows, and the robot would like to see
@@ -407,7 +414,7 @@ class Revision:
             made = self._made_at(offset, s)
             if made is None:
                 return
-            split = places.split([self.where(made.board, lr.lesson.player, c) for c in places.chip_sets])
+            split = places.split(self.where_each(made.board, lr.lesson.player))
             if split <= 1e-12:
                 return
             far = min(abs(offset[0] - t[0]) + abs(offset[1] - t[1]) for t in places.seen)

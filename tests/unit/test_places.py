@@ -7,11 +7,15 @@ restart. Every learned file is compared with the truth by meaning.
 """
 from __future__ import annotations
 
+import random
+
 import pytest
 from support import replay_transcript
 
 from c4drake.experiments.agreement import agreement
+from c4drake.game.board import RED, YELLOW, Board
 from c4drake.game.rules import Condition, RuleSet
+from c4drake.learn.hypotheses import VersionSpace
 from c4drake.learn.places import PlaceSpace, complexity, range_sets
 from c4drake.learn.session import teach
 from c4drake.learn.teacher import SimulatedTeacher
@@ -68,6 +72,35 @@ def test_when_the_budget_runs_out_the_most_likely_reading_is_kept_and_said() -> 
     assert len(learned.conditions) == 1 and not entry["confirmed"] and entry["unconfirmed"]
 
 
+def test_where_each_chip_set_stands_is_every_shift_that_holds_its_chips_and_empty_cells() -> None:
+    """The place space reads a board once for all its chip sets; each must get exactly the shifts
+    at which its chips (own and other colour) and the empty cells hold, checked cell by cell."""
+    own, others, empty = [(0, 2), (0, 3), (1, 3)], [(0, 4), (1, 2)], [(2, 3)]
+    vs = VersionSpace(own, others, 6, 7)
+    cells, rng = own + others, random.Random(3)
+    sets = [int(s) for s in rng.sample(range(1, 1 << len(cells)), 12)]
+    shown = 0
+    for _ in range(60):
+        board = Board()
+        for _ in range(rng.randrange(4, 30)):
+            board.drop(rng.choice(board.legal_moves()), rng.choice((YELLOW, RED)))
+        for player in (YELLOW, RED):
+            wants = {p: player if p in own else 3 - player for p in cells}
+
+            def holds(r: int, c: int, want: int) -> bool:
+                return 0 <= r < 6 and 0 <= c < 7 and int(board.grid[r, c]) == want
+
+            found = vs.offsets_matching_each(board, player, sets, empty)
+            for s, offsets in zip(sets, found):
+                chips = [p for i, p in enumerate(cells) if (s >> i) & 1]
+                expected = {(dr, dc) for dr in range(-5, 6) for dc in range(-6, 7)
+                            if all(holds(r + dr, c + dc, wants[(r, c)]) for r, c in chips)
+                            and all(holds(r + dr, c + dc, 0) for r, c in empty)}
+                assert offsets == expected == vs.offsets_matching(board, player, s, empty)
+                shown += len(offsets)
+    assert shown > 100, "the boards seldom showed a chip set: the test would check little"
+
+
 def test_places_are_rows_times_columns_of_at_most_two_ranges() -> None:
     sets = range_sets(range(-2, 4))
     assert frozenset({0}) in sets and frozenset(range(-2, 4)) in sets
@@ -77,8 +110,8 @@ def test_places_are_rows_times_columns_of_at_most_two_ranges() -> None:
     assert [complexity(s, range(-2, 4)) for s in (frozenset(range(-2, 4)), frozenset({0}), frozenset({0, 1}),
                                                   frozenset({-2, 0, 1}))] == [0, 0, 1, 2]
     space = PlaceSpace(range(0, 1), range(-1, 3), [1], [1.0])
-    space.record(lambda s: {(0, 2)}, False, {(0, 2)})
-    space.record(lambda s: {(0, 1)}, True, {(0, 1)})
+    space.record([{(0, 2)}], False, {(0, 2)})
+    space.record([{(0, 1)}], True, {(0, 1)})
     _, place = space.reading()
     assert place.allows((0, 1)) and not place.allows((0, 2)) and space.seen == {(0, 0), (0, 1), (0, 2)}
 
