@@ -30,6 +30,7 @@ from c4drake.learn.questions import Lesson
 from c4drake.learn.symmetry import Proposal
 from c4drake.search.engine import Choice, Engine
 from c4drake.search.levels import Level, parse_level
+from c4drake.search.ponder import Ponderer
 
 from .body import Body
 from .library import Library, SavedGame, Unfinished, free_file, is_folder, occupied, short_name, slug, tidy_name
@@ -91,6 +92,7 @@ class Settings:
     time_limit: float = 2.0
     default_level: str = "3"
     seed: int | None = None  # the robot's playing randomness (low levels), for replayable games
+    ponder: bool = False  # at level perfect, think during the person's turn (c4drake.search.ponder; the CLI turns it on)
 
     def __post_init__(self) -> None:
         if self.rules_path is None and self.library is None:
@@ -108,6 +110,7 @@ class Game:
     engine: Engine
     moves: list[int] = field(default_factory=list)
     last: Choice | None = None  # the robot's last move and what its search knew about it
+    ponder: Ponderer | None = None  # thinks during the person's turn (level perfect)
     verdict: str | None = None  # what the robot last said it knows about its moves (strong levels)
 
 

@@ -20,6 +20,7 @@ from .conversation import Conversation, Phase
 from .library import is_folder, occupied, writable
 from .lines import MAX_LINE, clean, too_long
 from .phases import PHASES, Step, ask_again, words_for
+from .playing import stop_thinking
 from .progress import Progress
 from .words import HELP_WORDS, QUIT_WORDS, call_it, command, save_to, ways_to_win
 
@@ -147,6 +148,10 @@ class Dialogue(Conversation):
             self.finish("Goodbye.")
             return
         self._ask_quit()
+
+    def stop_thinking(self) -> None:
+        """The session ends: so does the robot's pondering (:func:`dialogue.playing.stop_thinking`)."""
+        stop_thinking(self)
 
     def eof(self) -> None:
         """End of input (Ctrl-D or a closed pipe): save and say goodbye."""

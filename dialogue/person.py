@@ -136,12 +136,15 @@ def run_scripted(d: Dialogue, person: SimulatedPerson, echo: Callable[[str], Non
                  max_lines: int = 5000) -> int:
     """Drive ``d`` with ``person``'s lines until it ends; each line is echoed as typed."""
     d.start()
-    for _ in range(max_lines):
-        if d.finished:
-            return d.exit_code
-        line = person.reply(d)
-        echo(f"{d.prompt()}{line}")
-        d.handle(line)
+    try:
+        for _ in range(max_lines):
+            if d.finished:
+                return d.exit_code
+            line = person.reply(d)
+            echo(f"{d.prompt()}{line}")
+            d.handle(line)
+    finally:
+        d.stop_thinking()
     raise RuntimeError(f"the demo did not finish within {max_lines} lines (phase: {d.phase.value})")
 
 

@@ -17,6 +17,7 @@ from c4drake.game_runner import seen_drop
 from c4drake.search.engine import Choice, Engine
 from c4drake.search.explain import verdict
 from c4drake.search.levels import STRONG, learns, read_level
+from c4drake.search.ponder import Ponderer
 
 from .conversation import Conversation, Game, Pending, Phase
 from .recall import recall
@@ -70,17 +71,20 @@ def start_game(d: Conversation, person: int) -> None:
     d.body.clear_board()
     # the engine of the last game of these rules carries on: what it learned from losses stays
     if d.game is not None and d.game.engine.rules is d.rules:
-        engine, recalled = d.game.engine, None
+        engine, recalled, ponder = d.game.engine, None, d.game.ponder
     else:
-        engine = Engine(d.rules)
+        engine, ponder = Engine(d.rules), None
         engine.memory, recalled = recall(d.rules, d.rules_path)
-    d.game = Game(d.rules.new_board(), person, other(person), d.level, engine)
+    if ponder is None and learns(d.level) and d.settings.ponder and Ponderer.applies(engine):
+        ponder = Ponderer(engine)
+    d.game = Game(d.rules.new_board(), person, other(person), d.level, engine, ponder=ponder)
     d.phase = Phase.MOVE
     if recalled is not None:
         d.robot(recalled)
     d.robot(f"You play {NAME[person]}, I play {NAME[other(person)]}. The board is empty.")
     if person == YELLOW:
         d.robot(YOUR_MOVE)
+        think(d.game)
     else:
         robot_turn(d)
 
@@ -99,6 +103,21 @@ def ask_for_move(d: Conversation) -> None:
         robot_turn(d)
     else:
         d.robot(f"{YOUR_MOVE} (you play {NAME[g.person]})")
+        think(g)
+
+
+def stop_thinking(d: Conversation) -> None:
+    """End the robot's pondering in the person's turn (the robot's turn, the game's end, the
+    session's): what it proved joins the engine's memory."""
+    if d.game is not None and d.game.ponder is not None:
+        d.game.ponder.stop()
+
+
+def think(g: Game) -> None:
+    """At a level that learns (`perfect`), the robot thinks while the person does: its pondering
+    (:mod:`c4drake.search.ponder`) ends when the robot's turn comes, or the game or the session ends."""
+    if g.ponder is not None and learns(g.level):
+        g.ponder.start(g.board, g.robot)
 
 
 def on_move(d: Conversation, text: str) -> None:
@@ -173,6 +192,7 @@ def robot_turn(d: Conversation) -> None:
     where the arm could not get the chip onto the board, the person drops it for the robot."""
     g = d.game
     assert g is not None
+    stop_thinking(d)
     choice = g.engine.choose(g.board, g.robot, level=g.level, time_limit=d.settings.time_limit, rng=d.rng)
     column = int(choice.column)
     g.last = choice
@@ -250,6 +270,7 @@ def robot_chip(d: Conversation, pending: Pending, column: int | None, told: bool
     after_move(d, f"All right: my chip is in column {column}." if told else f"My chip is in column {column}.", told)
     if d.phase is Phase.MOVE:
         d.robot(YOUR_MOVE)
+        think(g)
 
 
 def after_move(d: Conversation, words: str, told: bool) -> None:
@@ -329,6 +350,7 @@ def game_over(d: Conversation) -> None:
     """Count the game; at a level that learns (`perfect`), after a loss, find which of the robot's
     moves lost it (:mod:`c4drake.search.memory`), so that the person cannot win the same way twice."""
     g = d.game
+    stop_thinking(d)
     if g is not None and d.rules is not None and learns(g.level) and d.rules.outcome_after_move(g.board) == g.person:
         d.robot("Let me see where I went wrong.")
         until = time.perf_counter() + LEARN_MOVES * d.settings.time_limit

@@ -118,6 +118,7 @@ class Loop:
                     dialogue.interrupt()
                 except Exception as e:  # a fault inside the robot must not lose what was taught
                     dialogue.failure(e)
+        dialogue.stop_thinking()
         return dialogue.exit_code
 
 

@@ -42,6 +42,9 @@ def _common(p: argparse.ArgumentParser) -> None:
                    help="the robot's starting level (default 3)")
     p.add_argument("--time", type=seconds, default=2.0, dest="time_limit",
                    help="seconds the robot may think per move, more than 0 and at most 3600 (default 2)")
+    p.add_argument("--no-ponder", action="store_true",
+                   help="at level perfect, do not think during your turn (by default the robot studies "
+                        "your likely replies on its second core while you think)")
     p.add_argument("--no-pictures", action="store_true",
                    help="show question boards as text instead of rendered pictures")
     p.add_argument("--picture-width", type=picture_width, default=None,
@@ -109,7 +112,8 @@ def _settings(args: argparse.Namespace, terminal_pictures: bool, pictures: bool 
     width = args.picture_width or max(16, min(56, shutil.get_terminal_size().columns - 20))
     return Settings(**where, budget=args.budget, pictures=pictures and not args.no_pictures,
                     terminal_pictures=terminal_pictures, picture_width=width, pictures_dir=folder,
-                    time_limit=args.time_limit, default_level=args.level, seed=args.seed)
+                    time_limit=args.time_limit, default_level=args.level, seed=args.seed,
+                    ponder=not args.no_ponder)
 
 
 def watch(robot: Any) -> None:

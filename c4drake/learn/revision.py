@@ -11,7 +11,7 @@ where it counts, and place questions follow until one place is left: each
 shows the pattern at a placement not tried yet, or the pattern of a likely
 smaller chip set with the reading's other chips turned the other colour,
 which tells a chip that matters from a place that does not count); then
-the answers the rest of the reading rests on, asked again (:class:`Rechecks`:
+the answers the rest of the reading rests on, asked again (:class:`~c4drake.learn.rechecks.Rechecks`:
 one answer given wrongly makes a chip matter or not, an empty cell needed,
 a place or the winners wrong, and every question after it is built on that);
 then whether the other colour wins the same way (last: its board is the
@@ -23,8 +23,8 @@ says the questions so far were not enough, whichever part turns out wrong.
 from __future__ import annotations
 
 import copy
-from dataclasses import dataclass, replace
-from typing import Callable, Protocol
+from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -35,13 +35,12 @@ from c4drake.learn.empties import EmptyCells
 from c4drake.learn.hypotheses import ANY, BOTH, COLUMN, PRIOR_EMPTY, ROW, SHOWN, VersionSpace
 from c4drake.learn.places import Offset, Place, PlaceSpace
 from c4drake.learn.questions import Lesson, Question, ShiftForm, question
+from c4drake.learn.rechecks import AgainForm, Outlook, Rechecks
 from c4drake.learn.wording import cell_words, shift_words
 
 # chip sets kept beside the places: those at most CHIP_SLACK mismatches from the best, at most
 # MAX_CHIP_SETS of them (answers read with only four places in mind may have blamed a chip)
 CHIP_SLACK, MAX_CHIP_SETS = 2, 48
-# how often a person's answer is taken to be wrong, only to rank the answers worth asking again
-SLIP = 0.05
 # place questions may also show the pattern of the likeliest other chip sets still standing (the
 # reading's chips outside them turned to the other colour): this many, by weight
 OTHER_CHIP_SETS = 3
@@ -68,90 +67,6 @@ class PlaceForm:
     """A board with the reading's pattern at ``offsets`` only (from the demonstration's placement)."""
 
     offsets: frozenset[Offset]
-
-
-@dataclass(frozen=True)
-class AgainForm:
-    """An earlier question asked again, the same board: ``index`` is its place in the learner's history."""
-
-    index: int
-
-
-@dataclass(frozen=True)
-class Outlook:
-    """What a list of answers makes of the reading: ``key`` (equal keys, the same rule stated),
-    how many of the answers it takes to be wrong, and how plausible it is before any answer."""
-
-    key: tuple
-    wrong: int
-    prior: float
-
-
-class Rechecks:
-    """The answers a reading rests on, asked again one at a time after a rejected statement.
-
-    An answer the reading rests on is one that, given the other way, would change
-    it (which chips matter, which empty cells must stay empty, where the pattern
-    counts, who wins) or would leave fewer answers contradicted. The likeliest
-    one to be wrong is asked first: the one whose other reading is the most
-    plausible before any answer (a "yes" that dropped a needed chip, a "no" that
-    made an empty cell needed, lead to unlikely readings), each answer that
-    reading still contradicts counting as another slip (``SLIP``). When the
-    answer asked again differs, the later one stands: the rejected statement
-    already says something was wrong, and the first answer explains it (asking
-    a third time was measured to cost more than it saves). Every answer is then
-    read again from the start, the later one in its place (the learner is
-    deterministic); while they agree, the next one is asked.
-    """
-
-    def __init__(self, learner: Reading) -> None:
-        self.learner = learner
-        self.later: dict[int, bool] = {}  # history index -> the answer asked again that stands in its place
-        self.checked: set[int] = set()  # history indices asked again
-        self.suspects: list[int] = []  # still to ask again, likeliest to be wrong first
-
-    def counted(self) -> list[tuple[Question, bool]]:
-        """The answers that count, in order: questions asked again count once, with the later answer."""
-        return [(q, self.later.get(i, yes)) for i, (q, yes) in enumerate(self.learner.history)
-                if not isinstance(q.form, AgainForm)]
-
-    def start(self, outlook: Callable[[list[tuple[Question, bool]]], Outlook]) -> Question | None:
-        """After a rejected statement: rank the answers the reading rests on by what ``outlook``
-        makes of the answers with each one the other way; the first one, asked again."""
-        indices = [i for i, (q, _) in enumerate(self.learner.history) if not isinstance(q.form, AgainForm)]
-        pairs = self.counted()
-        now = outlook(pairs)
-        ranked = []
-        for k, i in enumerate(indices):
-            if i in self.checked:
-                continue
-            q, yes = pairs[k]
-            other = outlook(pairs[:k] + [(q, not yes)] + pairs[k + 1:])
-            if other.key != now.key or other.wrong < now.wrong:
-                ranked.append((-other.prior * (SLIP / (1 - SLIP)) ** other.wrong, i))
-        self.suspects = [i for _, i in sorted(ranked)]
-        return self.next()
-
-    def next(self) -> Question | None:
-        """The next suspect answer's question, asked again (None when none is left)."""
-        if not self.suspects:
-            return None
-        i = self.suspects.pop(0)
-        self.checked.add(i)
-        q = self.learner.history[i][0]
-        return replace(q, change=f"I ask about an earlier board again, to check that answer ({q.change})",
-                       form=AgainForm(i))
-
-    def answered(self, q: Question, yes: bool) -> bool:
-        """Take an answer to a question asked again; True when it differs from the one that counted."""
-        assert isinstance(q.form, AgainForm)
-        i = q.form.index
-        before = self.later.get(i, self.learner.history[i][1])
-        self.later[i] = yes
-        if yes == before:
-            return False
-        self.suspects = []
-        return True
 
 
 class Revision:
@@ -284,7 +199,7 @@ class Revision:
                 return True
         if len(lr.history) >= lr.budget:
             return False
-        if (again := self.checks.start(self.outlook)) is not None:
+        if (again := self.checks.start(lambda answers: outlook(self, answers))) is not None:
             self.queued.append(again)
             return True
         if not self.colour_checked:
@@ -338,29 +253,6 @@ class Revision:
         if self.places is not None:
             self._open()
             self.places_wait = True
-
-    def outlook(self, answers: list[tuple[Question, bool]]) -> Outlook:
-        """What ``answers`` make of the reading, read from the start on scratch copies (with the
-        place space and the boards shown elsewhere, where it is open)."""
-        lr = self.learner
-        vs, empties = lr.vs.scratch(), lr.empties.blank()
-        log = AnswerLog(vs, empties).replay([(q, yes) for q, yes in answers if not isinstance(q.form, PlaceForm)])
-        t, w, s = vs.pick(general=False)
-        cells = frozenset(empties.required | empties.open)  # as stated; only the required ones are known
-        needed = PRIOR_EMPTY ** len(empties.required)
-        if self.places is None:
-            return Outlook((t, w, s, cells), vs.min_miss() + empties.contradictions, float(vs.weight[t, w, s]) * needed)
-        scratch = copy.copy(lr)  # the learner's reading made again from ``answers``, for a revision of its own
-        scratch.vs, scratch.empties, scratch.answers, scratch.history = vs, empties, log, list(answers)
-        other = Revision(scratch, None)
-        other.elsewhere = self.elsewhere
-        other._open()
-        places = other.places
-        assert places is not None
-        chips, place = places.reading()
-        weight = places.weight[places.chip_sets.index(chips), places.places.index(place)]
-        return Outlook((chips, place.rows, place.columns, w, cells), int(places.miss.min()) + empties.contradictions,
-                       float(weight) * needed)
 
     def _record(self, board: Board, player: int, yes: bool) -> None:
         assert self.places is not None
@@ -498,3 +390,26 @@ def place_anchors(place: Place, anchor: tuple[int, int], rows: range, cols: rang
     return tuple((ar + dr, ac + dc) for dr in sorted(place.rows & frozenset(rows))
                  for dc in sorted(place.columns & frozenset(cols)))
 
+
+def outlook(revision: Revision, answers: list[tuple[Question, bool]]) -> Outlook:
+    """What ``answers`` make of the reading, read from the start on scratch copies (with the
+    place space and the boards shown elsewhere, where it is open)."""
+    lr = revision.learner
+    vs, empties = lr.vs.scratch(), lr.empties.blank()
+    log = AnswerLog(vs, empties).replay([(q, yes) for q, yes in answers if not isinstance(q.form, PlaceForm)])
+    t, w, s = vs.pick(general=False)
+    cells = frozenset(empties.required | empties.open)  # as stated; only the required ones are known
+    needed = PRIOR_EMPTY ** len(empties.required)
+    if revision.places is None:
+        return Outlook((t, w, s, cells), vs.min_miss() + empties.contradictions, float(vs.weight[t, w, s]) * needed)
+    scratch = copy.copy(lr)  # the learner's reading made again from ``answers``, for a revision of its own
+    scratch.vs, scratch.empties, scratch.answers, scratch.history = vs, empties, log, list(answers)
+    other = Revision(scratch, None)
+    other.elsewhere = revision.elsewhere
+    other._open()
+    places = other.places
+    assert places is not None
+    chips, place = places.reading()
+    weight = places.weight[places.chip_sets.index(chips), places.places.index(place)]
+    return Outlook((chips, place.rows, place.columns, w, cells), int(places.miss.min()) + empties.contradictions,
+                   float(weight) * needed)

@@ -53,6 +53,7 @@ from c4drake.search.searcher import INF, SCALE, EngineError, Position, Searcher
 from c4drake.search.tables import compile_rules
 
 Refuter = Callable[[int, float], bool]  # (column, until): is the move proved to lose by then?
+Known = tuple[frozenset[int], frozenset[int]] | None  # a position's moves proved to lose, and to hold
 
 
 @dataclass
@@ -118,6 +119,13 @@ class Engine:
         if self.classic is not None:
             self.classic.clear()
 
+    def interrupt(self) -> None:
+        """Cut short the search running now (pondering's stop, from another thread): only the
+        clocks are set past, so the cut search reads as out of time, never as a result."""
+        self.search.ctrl[0] = 0.0
+        if self.delayed is not None:
+            self.delayed.ctrl[0] = 0.0
+
     # -- playing ------------------------------------------------------------
     def choose(self, board: Board, player: int, level: Level = 5, time_limit: float = 2.0, rng: Any = None) -> Choice:
         """Pick a column for ``player`` at a difficulty ``level`` (see :mod:`c4drake.search.levels`)."""
@@ -135,8 +143,8 @@ class Engine:
             proved = delayed.solve(board, player, t0 + TAKE_EVEN_MOVE_SHARE * time_limit) \
                 if delayed is not None else take_even.solve(self.rules, board, player)
             plan = STRONG[level]
-            learned = self.memory.losing(board) if plan.learns else frozenset()
-            choice = self._strong(pos, plan, rng if seeded else None, t0, proved, refutes, learned)
+            known = (self.memory.losing(board), self.memory.holding(board)) if plan.learns else None
+            choice = self._strong(pos, plan, rng if seeded else None, t0, proved, refutes, known)
         choice.reason = self.reason(board, player, choice.column)
         return choice
 
@@ -169,7 +177,7 @@ class Engine:
         return choice
 
     def _strong(self, pos: Position, plan: Strong, rng: Any, t0: float, by_take_even: Solved | None,
-                refutes: Refuter | None, learned: frozenset[int] = frozenset()) -> Choice:
+                refutes: Refuter | None, known: Known = None) -> Choice:
         """Levels 5 and perfect: a win/draw/loss solve, then a checked deepening.
 
         A proven win or draw is kept with a move that keeps it (any such move
@@ -184,7 +192,7 @@ class Engine:
         ``by_take_even`` is the take-even proof of the position, where there is one
         (:mod:`c4drake.search.take_even`): its win is played, its loss deepened at once;
         ``refutes`` asks delayed take-even whether a move loses, before the search is asked;
-        ``learned``: the moves a lost game proved to lose here (:mod:`c4drake.search.memory`).
+        ``known``: the moves proved to lose here and those proved to hold (:mod:`c4drake.search.memory`).
         """
         s = self.search
         deadline = s.deadline
@@ -206,7 +214,7 @@ class Engine:
             if column is not None:
                 return _proven(empty, Solved(1, column), s.nodes, t0)
         if empty > SOLVE_EMPTY:
-            return self._guarded(pos, t0, shares.deepen, prover, refutes, learned)
+            return self._guarded(pos, t0, shares.deepen, prover, refutes, known)
         solve_end = t0 + shares.solve * (deadline - t0)
         wdl = None
         if prover is s:  # a move that wins in few nodes, which the root solve may not reach in time
@@ -216,7 +224,7 @@ class Engine:
             s.resume(solve_end)
             wdl = prover.solve_wdl(pos)
         if wdl is None:
-            return self._guarded(pos, t0, shares.deepen, prover, refutes, learned)
+            return self._guarded(pos, t0, shares.deepen, prover, refutes, known)
         if wdl.value == 1:
             # the rest of the limit looks for the fastest win, so the robot does not dawdle
             s.resume(deadline)
@@ -254,7 +262,7 @@ class Engine:
         return choice
 
     def _guarded(self, pos: Position, t0: float, deepen_share: float, prover: Searcher | ClassicProver,
-                 refutes: Refuter | None, learned: frozenset[int] = frozenset()) -> Choice:
+                 refutes: Refuter | None, known: Known = None) -> Choice:
         """Deepen, then try to prove the chosen move loses; if it does, drop it and repeat.
 
         Refuting a bad move is far cheaper than proving a good one: the
@@ -268,11 +276,13 @@ class Engine:
         over the moves left gets ``REDEEPEN_SHARE`` of what time remains, the
         check the rest. The check is ``prover``'s: the classic solver's where
         there is one, else the general search's; where ``refutes`` is given,
-        delayed take-even is asked first, on ``TAKE_EVEN_CHECK_SHARE`` of the time left. The
-        ``learned`` moves, proved to lose in an earlier game, are dropped from the start.
+        delayed take-even is asked first, on ``TAKE_EVEN_CHECK_SHARE`` of the time left. ``known``:
+        moves proved to lose (in an earlier game, by pondering) are dropped from the start; one proved
+        to hold needs no check, and is played where the check of the deepening's move runs out of time.
         """
         s = self.search
         deadline = s.deadline
+        learned, held = known or (frozenset(), frozenset())
         moves = [c for c in pos.legal if c not in learned] or list(pos.legal)
         now = time.perf_counter()
         s.resume(now + deepen_share * (deadline - now))
@@ -285,7 +295,11 @@ class Engine:
                     break
             else:
                 s.resume(deadline)
-                loses = _move_loses(prover, pos, found.column, refutes, deadline)
+                loses = found.column not in held and _move_loses(prover, pos, found.column, refutes, deadline)
+                spare = [c for c in moves if c in held]
+                if loses is None and spare:  # out of time: a move proved to hold rather than a guess
+                    found = Deepening(spare[0], found.score, found.depth, False)  # the score: of the guess
+                    loses = False
                 if loses is None:  # out of time
                     break
                 if not loses:  # proven: at least a draw
@@ -367,14 +381,7 @@ class Engine:
     def reason(self, board: Board, player: int, column: int) -> str | None:
         """A short sentence, in the taught conditions' names, when ``column`` wins,
         blocks an immediate threat, or sets up threats; else None (see :mod:`c4drake.search.explain`)."""
-        pos = Position.of(board, player, self.compiled)
-        wins, losses = self.compiled.placements, self.compiled.losses
-        me = explain.Side(wins[pos.side], losses[pos.side], pos.mine)
-        you = explain.Side(wins[1 - pos.side], losses[1 - pos.side], pos.theirs)
-        move = 1 << self.search.cell(pos, column)
-        playable = sum(1 << self.search.cell(pos, c) for c in pos.legal)
-        above = move << 1 if board.heights[column] + 1 < board.rows else 0
-        return explain.reason(me, you, move, playable, (playable & ~move) | above)
+        return explain.move_reason(self.compiled, board, player, column)
 
 
 def _move_loses(prover: Searcher | ClassicProver, pos: Position, column: int, refutes: Refuter | None,

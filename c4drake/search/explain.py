@@ -13,8 +13,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from c4drake.game.board import Board
+from c4drake.game.rules import bit
 from c4drake.game.words import article, number_word
-from c4drake.search.tables import NamedPlacement
+from c4drake.search.searcher import Position
+from c4drake.search.tables import CompiledRules, NamedPlacement
 
 
 @dataclass(frozen=True)
@@ -24,6 +27,18 @@ class Side:
     wins: Sequence[NamedPlacement]
     losses: Sequence[NamedPlacement]
     chips: int
+
+
+def move_reason(compiled: CompiledRules, board: Board, player: int, column: int) -> str | None:
+    """The sentence for ``player``'s chip dropped into ``column`` on ``board`` (see :func:`reason`)."""
+    pos = Position.of(board, player, compiled)
+    wins, losses = compiled.placements, compiled.losses
+    me = Side(wins[pos.side], losses[pos.side], pos.mine)
+    you = Side(wins[1 - pos.side], losses[1 - pos.side], pos.theirs)
+    move = 1 << bit(int(pos.heights[column]), column, board.rows)
+    playable = sum(1 << bit(int(pos.heights[c]), c, board.rows) for c in pos.legal)
+    above = move << 1 if board.heights[column] + 1 < board.rows else 0
+    return reason(me, you, move, playable, (playable & ~move) | above)
 
 
 def reason(me: Side, you: Side, move: int, playable: int, playable_after: int) -> str | None:

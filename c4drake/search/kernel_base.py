@@ -66,7 +66,7 @@ if not PURE:
 
 def jit(func):
     """Compile with numba unless this copy of the module is the pure one."""
-    return func if PURE else numba.njit(cache=True)(func)
+    return func if PURE else numba.njit(cache=True, nogil=True)(func)
 
 
 def pure_copy(module: str) -> ModuleType:

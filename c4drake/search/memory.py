@@ -28,7 +28,10 @@ those 60 s, and then played 5 there, which loses as well).
 What was learned is kept beside the game's rules file (:data:`SUFFIX`), so
 that it outlives the session: a file of its own, since the rules file holds
 only what the person taught (the spec's format). It names the rules it was
-proved under, and is used only with those.
+proved under, and is used only with those. The memory also holds the moves
+pondering proved not to lose (:mod:`c4drake.search.ponder`), for the session
+only: a proof that a move holds is used where the move's own check runs out of
+time, which is rare enough that a file is not worth it.
 """
 from __future__ import annotations
 
@@ -55,6 +58,7 @@ class LossMemory:
 
     def __init__(self) -> None:
         self._lost: dict[Board, set[int]] = {}
+        self._holds: dict[Board, set[int]] = {}  # moves proved not to lose (not saved)
 
     def __len__(self) -> int:
         return sum(len(columns) for columns in self._lost.values())
@@ -63,14 +67,23 @@ class LossMemory:
         """The columns proved to lose on ``board``."""
         return frozenset(self._lost.get(board, ()))
 
+    def holding(self, board: Board) -> frozenset[int]:
+        """The columns proved not to lose on ``board``."""
+        return frozenset(self._holds.get(board, ()))
+
     def update(self, other_memory: LossMemory) -> None:
-        """Also hold every move ``other_memory`` holds."""
-        for board, columns in other_memory._lost.items():
-            self._lost.setdefault(board, set()).update(columns)
+        """Also know every move ``other_memory`` knows."""
+        for mine, theirs in ((self._lost, other_memory._lost), (self._holds, other_memory._holds)):
+            for board, columns in theirs.items():
+                mine.setdefault(board, set()).update(columns)
 
     def remember(self, board: Board, column: int) -> None:
         """Note that ``column`` loses on ``board``."""
         self._lost.setdefault(board.copy(), set()).add(column)
+
+    def hold(self, board: Board, column: int) -> None:
+        """Note that ``column`` does not lose on ``board``."""
+        self._holds.setdefault(board.copy(), set()).add(column)
 
     def lost(self, board: Board) -> bool:
         """Whether every move on ``board`` is proved to lose: the position itself is lost."""

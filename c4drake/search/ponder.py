@@ -1,0 +1,153 @@
+"""Pondering: the robot thinks about its next move while the person thinks about theirs.
+
+A strong level's move is a deepening's guess checked for a loss in what is
+left of its limit (:meth:`Engine._guarded`); some losing moves take longer to
+refute than that, and proving the move that holds takes longer still. A person
+takes seconds, often minutes, over a move, and the robot's second core is
+idle all that time. So while the person is to move, a :class:`Ponderer` takes
+the person's likely replies in turn and, in the position each one makes, checks
+the move the robot's search would pick there: a move proved to lose is dropped
+and the next pick checked; a move proved not to lose settles that reply. Each
+round gives every reply not yet settled twice the previous round's time
+(``SLICES``), the likeliest replies first. When the robot's turn comes, what
+was proved joins the engine's memory (:mod:`c4drake.search.memory`): the
+losing moves are not played, and where the move the search picks is not
+settled in the move's limit, a move proved to hold is played instead.
+
+It runs in a thread of its own with an engine of its own (its own tables, so
+the robot's search is not disturbed): the search kernel releases the
+interpreter lock, so the two run on two cores. Not in the classic game, whose
+solver is shared by every engine of a process (and which has its book).
+"""
+from __future__ import annotations
+
+import threading
+import time
+
+from c4drake.game.board import Board, other
+from c4drake.search.engine import Engine
+from c4drake.search.memory import LossMemory
+
+SLICES = (0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0)  # seconds for one check of one move, round by round
+RANK_SHARE = 0.3  # of a slice, for the deepening that picks the robot's move in a position
+RANK_TIME = 0.3  # seconds for ranking the person's replies
+RANK_DEPTH = 6
+
+
+class Ponderer:
+    """Studies the positions the person's reply may make, on an engine of its own."""
+
+    def __init__(self, engine: Engine) -> None:
+        self.engine = engine
+        self.helper = Engine(engine.rules)
+        self.found = LossMemory()  # what the study in progress proved (joins the engine's at stop)
+        self.checked = 0  # moves the study in progress settled (proved lost or holding)
+        self.error: str | None = None  # why the last study stopped early, if it failed (it is only an aid)
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    @staticmethod
+    def applies(engine: Engine) -> bool:
+        """Whether pondering can run beside ``engine``: compiled kernel, and not the classic game."""
+        return engine.classic is None and not engine.compiled.pure
+
+    @property
+    def thinking(self) -> bool:
+        return self._thread is not None and self._thread.is_alive()
+
+    def start(self, board: Board, robot: int) -> None:
+        """Start thinking on ``board``, the person (``robot``'s opponent) to move."""
+        self.stop()
+        self.found = LossMemory()
+        self.found.update(self.engine.memory)  # what is known is not proved again
+        self.checked, self.error = 0, None
+        self._stop.clear()
+        self._thread = threading.Thread(target=self._study, args=(board.copy(), robot), name="ponder", daemon=True)
+        self._thread.start()
+
+    def stop(self) -> int:
+        """Stop thinking; what was proved joins the engine's memory. Returns how many moves the
+        study settled (proved to lose or to hold)."""
+        thread, self._thread = self._thread, None
+        if thread is None:
+            return 0
+        self._stop.set()
+        while thread.is_alive():  # a phase the study started after the last interrupt is cut short too
+            self.helper.interrupt()
+            thread.join(0.005)
+        self.engine.memory.update(self.found)
+        return self.checked
+
+    def wait(self, timeout: float) -> bool:
+        """Wait until the study has settled every reply (True) or ``timeout`` seconds passed."""
+        thread = self._thread
+        if thread is not None:
+            thread.join(timeout)
+        return thread is None or not thread.is_alive()
+
+    # -- the study (in the thread) ------------------------------------------------------
+    def _study(self, board: Board, robot: int) -> None:
+        try:
+            self._rounds(board, robot)
+        except Exception as e:  # a thread's fault would print a traceback over the dialogue
+            self.error = f"{type(e).__name__}: {e}"
+
+    def _rounds(self, board: Board, robot: int) -> None:
+        rules = self.helper.rules
+        person = other(robot)
+        settled: set[int] = set()
+        replies = self._ranked(board, person)
+        for limit in SLICES:
+            for reply in replies:
+                if self._stop.is_set():
+                    return
+                if reply in settled:
+                    continue
+                board.drop(reply, person)
+                if rules.outcome_after_move(board) is not None or self._settle(board, robot, limit):
+                    settled.add(reply)
+                board.undo()
+            if len(settled) == len(replies):
+                return
+
+    def _ranked(self, board: Board, person: int) -> list[int]:
+        """The person's replies, the likeliest (by a short fixed-depth search) first."""
+        s = self.helper.search
+        s.start(RANK_TIME)
+        values = s.root_values(s.position(board, person), RANK_DEPTH, use_tt=True)
+        moves = board.legal_moves()
+        return sorted(moves, key=lambda c: -values[c]) if values is not None else moves
+
+    def _settle(self, board: Board, robot: int, limit: float) -> bool:
+        """Check the robot's picks on ``board`` until one is proved to hold (True), every move is
+        proved to lose (True), or a check runs out of ``limit`` (False)."""
+        s, found = self.helper.search, self.found
+        while not self._stop.is_set():
+            moves = [c for c in board.legal_moves() if c not in found.losing(board)]
+            if not moves or found.holding(board) & set(moves):
+                return True
+            s.start(RANK_SHARE * limit)
+            deepened = s.deepen(s.position(board, robot), s.cells, moves)
+            if deepened.exact:  # the deepening reached the end: the best of the moves left is known
+                for column in moves if deepened.score < 0 else [deepened.column]:
+                    (found.remember if deepened.score < 0 else found.hold)(board, column)
+                self.checked += 1
+                return True
+            loses = self.helper.loses(board, robot, deepened.column, limit)
+            if loses is None:
+                return False
+            (found.remember if loses else found.hold)(board, deepened.column)
+            self.checked += 1
+            if not loses:
+                return True
+        return False
+
+
+def timed_study(ponderer: Ponderer, board: Board, robot: int, seconds: float) -> float:
+    """Ponder on ``board`` for at most ``seconds`` (benches and tests: a person who thinks that
+    long); the seconds it took."""
+    t0 = time.perf_counter()
+    ponderer.start(board, robot)
+    ponderer.wait(seconds)
+    ponderer.stop()
+    return time.perf_counter() - t0
