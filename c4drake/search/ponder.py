@@ -8,8 +8,9 @@ idle all that time. So while the person is to move, a :class:`Ponderer` takes
 the person's likely replies in turn and, in the position each one makes, checks
 the move the robot's search would pick there: a move proved to lose is dropped
 and the next pick checked; a move proved not to lose settles that reply. Each
-round gives every reply not yet settled twice the previous round's time
-(``SLICES``), the likeliest replies first. When the robot's turn comes, what
+round gives twice the previous round's time (``SLICES``) to twice as many
+replies not yet settled, the likeliest first (by a short search): the person's
+best reply gets most of a short think, every reply a share of a long one. When the robot's turn comes, what
 was proved joins the engine's memory (:mod:`c4drake.search.memory`): the
 losing moves are not played, and where the move the search picks is not
 settled in the move's limit, a move proved to hold is played instead.
@@ -97,8 +98,8 @@ class Ponderer:
         person = other(robot)
         settled: set[int] = set()
         replies = self._ranked(board, person)
-        for limit in SLICES:
-            for reply in replies:
+        for round_, limit in enumerate(SLICES):
+            for reply in replies[:2 ** round_]:
                 if self._stop.is_set():
                     return
                 if reply in settled:
