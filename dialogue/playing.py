@@ -68,6 +68,7 @@ def on_starter(d: Conversation, text: str) -> None:
 
 def start_game(d: Conversation, person: int) -> None:
     assert d.rules is not None
+    stop_thinking(d)  # a game left without an end (one taught anew) does not go on pondering
     d.body.clear_board()
     # the engine of the last game of these rules carries on: what it learned from losses stays
     if d.game is not None and d.game.engine.rules is d.rules:

@@ -60,7 +60,8 @@ engine (:mod:`c4drake.search.engine`) carries out:
   Level 5 does the same without the book, the classic solver and the traps
   in a proven draw, and without learning from its lost games
   (:mod:`c4drake.search.memory`): outside the classic game `perfect` is level 5
-  and those two.
+  and those two. In the dialogue `perfect` also thinks in the person's turn
+  (:mod:`c4drake.search.ponder`), and what it proves there joins that memory.
 
 Every choice says what was proved about it (``Choice.proof``: a win, a
 draw, a loss, "no loss" -- the move was proved not to lose -- or nothing,

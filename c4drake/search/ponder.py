@@ -7,7 +7,9 @@ takes seconds, often minutes, over a move, and the robot's second core is
 idle all that time. So while the person is to move, a :class:`Ponderer` takes
 the person's likely replies in turn and, in the position each one makes, checks
 the move the robot's search would pick there: a move proved to lose is dropped
-and the next pick checked; a move proved not to lose settles that reply. Each
+and the next pick checked; a move proved not to lose settles that reply; where
+the pick's check runs out of time, the next pick is checked as well, since a
+move proved to hold is played where the move's own check of the pick runs out. Each
 round gives twice the previous round's time (``SLICES``) to twice as many
 replies not yet settled, the likeliest first (by a short search): the person's
 best reply gets most of a short think, every reply a share of a long one. When the robot's turn comes, what
@@ -33,6 +35,7 @@ SLICES = (0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0)  # seconds for one check of one m
 RANK_SHARE = 0.3  # of a slice, for the deepening that picks the robot's move in a position
 RANK_TIME = 0.3  # seconds for ranking the person's replies
 RANK_DEPTH = 6
+GUESSES = 2  # picks in one position whose check may run out of time in one round
 
 
 class Ponderer:
@@ -121,26 +124,38 @@ class Ponderer:
 
     def _settle(self, board: Board, robot: int, limit: float) -> bool:
         """Check the robot's picks on ``board`` until one is proved to hold (True), every move is
-        proved to lose (True), or a check runs out of ``limit`` (False)."""
+        proved to lose (True), or ``GUESSES`` checks ran out of ``limit`` (False): after the
+        deepening's pick, the next one, which the move plays where its own check of the pick runs
+        out (five in a row, "6002444" then red's 6: yellow's pick, 4, is not settled in 30 s,
+        while 3 is proved to hold in 5)."""
         s, found = self.helper.search, self.found
+        unsettled: set[int] = set()  # picks whose check ran out of time
         while not self._stop.is_set():
             moves = [c for c in board.legal_moves() if c not in found.losing(board)]
             if not moves or found.holding(board) & set(moves):
                 return True
+            left = [c for c in moves if c not in unsettled]
+            if not left or len(unsettled) >= GUESSES:
+                return False
             s.start(RANK_SHARE * limit)
-            deepened = s.deepen(s.position(board, robot), s.cells, moves)
+            deepened = s.deepen(s.position(board, robot), s.cells, left)
             if deepened.exact:  # the deepening reached the end: the best of the moves left is known
-                for column in moves if deepened.score < 0 else [deepened.column]:
-                    (found.remember if deepened.score < 0 else found.hold)(board, column)
                 self.checked += 1
-                return True
+                if deepened.score >= 0:
+                    found.hold(board, deepened.column)
+                    return True
+                for column in left:  # the best of them loses: all of them do
+                    found.remember(board, column)
+                continue
             loses = self.helper.loses(board, robot, deepened.column, limit)
             if loses is None:
-                return False
-            (found.remember if loses else found.hold)(board, deepened.column)
+                unsettled.add(deepened.column)
+                continue
             self.checked += 1
             if not loses:
+                found.hold(board, deepened.column)
                 return True
+            found.remember(board, deepened.column)
         return False
 
 
