@@ -109,14 +109,22 @@ def ask_for_move(d: Conversation) -> None:
 
 def stop_thinking(d: Conversation) -> None:
     """End the robot's pondering in the person's turn (the robot's turn, the game's end, the
-    session's): what it proved joins the engine's memory."""
-    if d.game is not None and d.game.ponder is not None:
-        d.game.ponder.stop()
+    session's): what it proved joins the engine's memory. A study that failed is said, once, and
+    the robot plays on without pondering (it is only an aid)."""
+    g = d.game
+    if g is None or g.ponder is None:
+        return
+    g.ponder.stop()
+    if g.ponder.error is not None:
+        d.robot(f"(I could not think during your turn, so I stop trying in this game: {g.ponder.error}.)")
+        g.ponder = None
 
 
 def think(g: Game) -> None:
     """At a level that learns (`perfect`), the robot thinks while the person does: its pondering
-    (:mod:`c4drake.search.ponder`) ends when the robot's turn comes, or the game or the session ends."""
+    (:mod:`c4drake.search.ponder`) ends when the person's chip is dropped (the simulation then has
+    both cores: pondering beside the arm's motion made a move 0.64 -> 0.99 s of wall), or the game
+    or the session ends."""
     if g.ponder is not None and learns(g.level):
         g.ponder.start(g.board, g.robot)
 
@@ -156,6 +164,7 @@ def on_move(d: Conversation, text: str) -> None:
     if not d.column_ok(g.board, drop.column):
         return
     pending = Pending(g.board.copy(), g.person, drop.column, Phase.MOVE)
+    stop_thinking(d)
     column = d.person_drops(pending)
     if column is not None:
         person_moved(d, pending, column, told=False)

@@ -49,6 +49,7 @@ class Ponderer:
         self.error: str | None = None  # why the last study stopped early, if it failed (it is only an aid)
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
+        self._studying: tuple[Board, int] | None = None  # the position of the study under way
 
     @staticmethod
     def applies(engine: Engine) -> bool:
@@ -59,9 +60,18 @@ class Ponderer:
     def thinking(self) -> bool:
         return self._thread is not None and self._thread.is_alive()
 
+    @property
+    def studying(self) -> tuple[Board, int] | None:
+        """The position (board, the robot) of the study under way or last made."""
+        return self._studying
+
     def start(self, board: Board, robot: int) -> None:
-        """Start thinking on ``board``, the person (``robot``'s opponent) to move."""
+        """Start thinking on ``board``, the person (``robot``'s opponent) to move; a study of the
+        same position already under way goes on."""
+        if self.thinking and self._studying == (board, robot):
+            return
         self.stop()
+        self._studying = (board.copy(), robot)
         self.found = LossMemory()
         self.found.update(self.engine.memory)  # what is known is not proved again
         self.checked, self.error = 0, None

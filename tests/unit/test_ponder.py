@@ -83,6 +83,11 @@ def test_a_stopped_study_leaves_its_engine_searching_normally() -> None:
     rules = variant("gap")
     ponderer = Ponderer(Engine(rules))
     board = Board.from_moves("33", rules.rows, rules.columns)
+    robot = other(board.to_move())
+    ponderer.start(board, robot)
+    studying = ponderer._thread
+    ponderer.start(board.copy(), robot)  # the same position: the study goes on
+    assert ponderer._thread is studying and ponderer.thinking
     for _ in range(3):
         ponderer.start(board, other(board.to_move()))
         assert ponderer.thinking
@@ -112,6 +117,7 @@ def test_the_dialogue_ponders_at_perfect_in_the_persons_turn_only(tmp_path: Path
     assert ponder.thinking  # the person's first move
     d.handle("3")
     assert d.game.moves[:1] == [3] and len(d.game.moves) == 2 and ponder.thinking  # the person's turn again
+    assert ponder.studying == (d.game.board, d.game.robot)
     d.handle("resign")
     assert not ponder.thinking  # the game is over
     d.handle("y")
@@ -127,3 +133,25 @@ def test_no_pondering_when_it_is_turned_off(tmp_path: Path) -> None:
     d.handle("perfect")
     d.handle("me")
     assert d.game is not None and d.game.ponder is None
+
+
+def test_a_study_that_fails_is_said_once_and_the_game_goes_on(tmp_path: Path) -> None:
+    d = dialogue(tmp_path, ponder=True)
+    d.handle("perfect")
+    d.handle("me")
+    assert d.game is not None and d.game.ponder is not None
+
+    def broken(board: Board, robot: int) -> None:  # a fault inside the study (fault injection)
+        raise MemoryError("no room for the second table")
+
+    d.game.ponder.stop()
+    d.game.ponder._rounds = broken  # type: ignore[method-assign]
+    d.game.ponder.start(d.game.board.copy(), d.game.robot)  # the person's turn, studied again
+    d.game.ponder.wait(5.0)
+    d.handle("3")
+    said = [line for line in d.transcript if "could not think" in line]
+    assert said == ["Baxter: (I could not think during your turn, so I stop trying in this game: "
+                    "MemoryError: no room for the second table.)"]
+    assert d.game.ponder is None and len(d.game.moves) == 2 and d.phase is Phase.MOVE
+    d.handle("2")
+    assert len(d.game.moves) == 4 and len([line for line in d.transcript if "could not think" in line]) == 1
