@@ -36,7 +36,7 @@ def recall(rules: RuleSet, rules_path: Path | None) -> tuple[LossMemory, str | N
                               f"({_why(e)}), so I play without it.")
     if not memory:
         return memory, None
-    return memory, f"I remember {plural(len(memory), 'move')} that lost me earlier games of these rules."
+    return memory, f"I remember {plural(len(memory), 'losing move')} from earlier games of these rules."
 
 
 def keep(memory: LossMemory, rules: RuleSet, rules_path: Path) -> str | None:

@@ -29,9 +29,10 @@ What was learned is kept beside the game's rules file (:data:`SUFFIX`), so
 that it outlives the session: a file of its own, since the rules file holds
 only what the person taught (the spec's format). It names the rules it was
 proved under, and is used only with those. The memory also holds the moves
-pondering proved not to lose (:mod:`c4drake.search.ponder`), for the session
-only: a proof that a move holds is used where the move's own check runs out of
-time, which is rare enough that a file is not worth it.
+proved not to lose (by the walk, the study, and pondering:
+:mod:`c4drake.search.ponder`), for the session only: a proof that a move holds
+is used where the move's own check runs out of time, which is rare enough that
+a file is not worth it.
 """
 from __future__ import annotations
 
@@ -115,12 +116,12 @@ class LossMemory:
             if outcome is not None:  # the game's last move, which lost it on the spot
                 proved = outcome == other(side)
             elif earliest is None:
-                proved = bool(loses(board, side, column, left))
+                proved = self._check(loses, board, side, column, left)
             else:
                 # the walk stops at the first move it does not prove, so earliest is the position the
                 # reply to this move reached: where every move there loses, so does this one
                 learned += self.study(loses, earliest, side, time.perf_counter() + left / 2, whole=True)
-                proved = self.lost(earliest) or bool(loses(board, side, column, (until - time.perf_counter()) / 2))
+                proved = self.lost(earliest) or self._check(loses, board, side, column, (until - time.perf_counter()) / 2)
             if not proved:
                 break
             self.remember(board, column)
@@ -141,12 +142,21 @@ class LossMemory:
             left = until - time.perf_counter()
             if left <= 0:
                 break
-            if loses(board, side, column, left / (len(columns) - k)):
-                self.remember(board, column)
+            if self._check(loses, board, side, column, left / (len(columns) - k)):
                 found += 1
             elif whole:
                 break
         return found
+
+    def _check(self, loses: Loses, board: Board, side: int, column: int, seconds: float) -> bool:
+        """Whether ``loses`` proves ``column`` lost on ``board``; remembered, and so is a proof that
+        it holds (the walk's and the study's are proofs too)."""
+        verdict = loses(board, side, column, seconds)
+        if verdict:
+            self.remember(board, column)
+        elif verdict is False:
+            self.hold(board, column)
+        return bool(verdict)
 
     # -- the file ---------------------------------------------------------
     def save(self, path: Path, rules: RuleSet) -> None:

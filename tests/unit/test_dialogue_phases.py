@@ -343,7 +343,7 @@ def test_what_the_robot_learned_outlives_the_session(tmp_path: Path) -> None:
     second.handle("you")
     assert second.game is not None and len(second.game.engine.memory) == len(kept)
     assert second.game.engine.memory.losing(Board(rules.rows, rules.columns)) == kept.losing(Board(rules.rows, rules.columns))
-    assert f"Baxter: I remember {plural(len(kept), 'move')} that lost me earlier games of these rules." in second.transcript
+    assert f"Baxter: I remember {plural(len(kept), 'losing move')} from earlier games of these rules." in second.transcript
     broken = b'{"format": "c4drake.memory/1", "rules": '
     (tmp_path / "rules.memory.json").write_bytes(broken)
     third = dialogue_at(Phase.LEVEL, tmp_path, rules=variant("misere"))

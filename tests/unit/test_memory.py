@@ -35,8 +35,9 @@ def _played_out(rules: RuleSet, board: Board, player: int) -> Board:
 def test_a_lost_game_teaches_every_move_that_lost_it_and_no_other() -> None:
     """A side that was not lost plays a losing move, then both sides play on best: the memory
     holds that move for its position, with every other move that loses there (the study of
-    the earliest lost move's position), and every move it holds loses by minimax."""
-    taught = 0
+    the earliest lost move's position), and every move it holds loses by minimax; the moves its
+    proofs found not to lose do not lose by minimax either."""
+    taught = held = 0
     for name in ("standard", "misere", "mixed"):
         rules = variant(name, 4, 5)
         engine = Engine(rules)
@@ -57,6 +58,9 @@ def test_a_lost_game_teaches_every_move_that_lost_it_and_no_other() -> None:
             replay = Board(rules.rows, rules.columns)
             for row, column in game.history:
                 mover = int(game.grid[row, column])
+                if mover == player and held < 12:  # what the walk and the study proved to hold, holds (a sample)
+                    assert not any(_loses(rules, replay, player, c) for c in memory.holding(replay))
+                    held += len(memory.holding(replay))
                 if mover == player and memory.losing(replay):
                     assert all(_loses(rules, replay, player, c) for c in memory.losing(replay))
                     if not studied:  # the earliest: every move that loses there
@@ -66,7 +70,7 @@ def test_a_lost_game_teaches_every_move_that_lost_it_and_no_other() -> None:
                 replay.drop(column, mover)
             assert learned == len(memory) == sum(map(len, studied)) >= 1
             taught += 1
-    assert taught >= 20, taught
+    assert taught >= 20 and held >= 5, (taught, held)
 
 
 def test_the_walk_back_stops_at_a_move_that_did_not_lose() -> None:
