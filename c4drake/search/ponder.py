@@ -3,19 +3,20 @@
 A strong level's move is a deepening's guess checked for a loss in what is
 left of its limit (:meth:`Engine._guarded`); some losing moves take longer to
 refute than that, and proving the move that holds takes longer still. A person
-takes seconds, often minutes, over a move, and the robot's second core is
-idle all that time. So while the person is to move, a :class:`Ponderer` takes
-the person's likely replies in turn and, in the position each one makes, checks
-the move the robot's search would pick there: a move proved to lose is dropped
-and the next pick checked; a move proved not to lose settles that reply; where
-the pick's check runs out of time, the next pick is checked as well, since a
-move proved to hold is played where the move's own check of the pick runs out. Each
+takes seconds, often minutes, over a move, and the robot's second core is idle
+all that time. So while the person is to move, a :class:`Ponderer` takes the
+person's likely replies in turn and, in the position each one makes, checks the
+move the robot's search would pick there: a move proved to lose is dropped and
+the next pick checked; a move proved not to lose settles that reply; where the
+pick's check runs out of time, the next pick is checked as well, since a move
+proved to hold is played where the move's own check of the pick runs out. Each
 round gives twice the previous round's time (``SLICES``) to twice as many
 replies not yet settled, the likeliest first (by a short search): the person's
-best reply gets most of a short think, every reply a share of a long one. When the robot's turn comes, what
-was proved joins the engine's memory (:mod:`c4drake.search.memory`): the
-losing moves are not played, and where the move the search picks is not
-settled in the move's limit, a move proved to hold is played instead.
+best reply gets most of a short think, every reply a share of a long one. When
+the person drops a chip, the study stops and what it proved joins the engine's
+memory (:mod:`c4drake.search.memory`): the losing moves are not played, and
+where the move the search picks is not settled in the move's limit, a move
+proved to hold is played instead.
 
 It runs in a thread of its own with an engine of its own (its own tables, so
 the robot's search is not disturbed): the search kernel releases the
