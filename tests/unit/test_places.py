@@ -87,7 +87,7 @@ def test_where_each_chip_set_stands_is_every_shift_that_holds_its_chips_and_empt
         for player in (YELLOW, RED):
             wants = {p: player if p in own else 3 - player for p in cells}
 
-            def holds(r: int, c: int, want: int) -> bool:
+            def holds(r: int, c: int, want: int, board: Board = board) -> bool:
                 return 0 <= r < 6 and 0 <= c < 7 and int(board.grid[r, c]) == want
 
             found = vs.offsets_matching_each(board, player, sets, empty)

@@ -150,8 +150,8 @@ def test_a_study_that_fails_is_said_once_and_the_game_goes_on(tmp_path: Path) ->
     d.game.ponder.wait(5.0)
     d.handle("3")
     said = [line for line in d.transcript if "could not think" in line]
-    assert said == ["Baxter: (I could not think during your turn, so I stop trying in this game: "
-                    "MemoryError: no room for the second table.)"]
+    assert said == [("Baxter: (I could not think during your turn, so I stop trying in this game: "
+                     "MemoryError: no room for the second table.)")]
     assert d.game.ponder is None and len(d.game.moves) == 2 and d.phase is Phase.MOVE
     d.handle("2")
     assert len(d.game.moves) == 4 and len([line for line in d.transcript if "could not think" in line]) == 1
