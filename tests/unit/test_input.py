@@ -153,6 +153,17 @@ def test_every_option_is_checked_when_parsed(tmp_path: Path, capsys: pytest.Capt
     assert parser.parse_args(["play", "--time", "0.5", "--name", "My game"]).time_limit == 0.5
 
 
+def test_the_robot_ponders_unless_told_not_to(tmp_path: Path) -> None:
+    """`perfect` thinks in the person's turn in the dialogue and the demo; --no-ponder turns it off."""
+    from c4drake.cli.dialogue import _settings
+
+    parser = build_parser()
+    for command in ("play", "demo"):
+        on = _settings(parser.parse_args([command]), False, rules_path=tmp_path / "r.json")
+        off = _settings(parser.parse_args([command, "--no-ponder"]), False, rules_path=tmp_path / "r.json")
+        assert on.ponder and not off.ponder, command
+
+
 def test_a_ctrl_c_before_the_dialogue_starts_says_one_line(monkeypatch: pytest.MonkeyPatch,
                                                            capsys: pytest.CaptureFixture[str]) -> None:
     def interrupted() -> None:
