@@ -26,7 +26,6 @@ solver is shared by every engine of a process (and which has its book).
 from __future__ import annotations
 
 import threading
-import time
 
 from c4drake.game.board import Board, other
 from c4drake.search.engine import Engine
@@ -46,7 +45,6 @@ class Ponderer:
         self.engine = engine
         self.helper = Engine(engine.rules)
         self.found = LossMemory()  # what the study in progress proved (joins the engine's at stop)
-        self.checked = 0  # moves the study in progress settled (proved lost or holding)
         self.error: str | None = None  # why the last study stopped early, if it failed (it is only an aid)
         self._stop = threading.Event()
         self._thread: threading.Thread | None = None
@@ -75,23 +73,21 @@ class Ponderer:
         self._studying = (board.copy(), robot)
         self.found = LossMemory()
         self.found.update(self.engine.memory)  # what is known is not proved again
-        self.checked, self.error = 0, None
+        self.error = None
         self._stop.clear()
         self._thread = threading.Thread(target=self._study, args=(board.copy(), robot), name="ponder", daemon=True)
         self._thread.start()
 
-    def stop(self) -> int:
-        """Stop thinking; what was proved joins the engine's memory. Returns how many moves the
-        study settled (proved to lose or to hold)."""
+    def stop(self) -> None:
+        """Stop thinking; what was proved joins the engine's memory."""
         thread, self._thread = self._thread, None
         if thread is None:
-            return 0
+            return
         self._stop.set()
         while thread.is_alive():  # a phase the study started after the last interrupt is cut short too
             self.helper.interrupt()
             thread.join(0.005)
         self.engine.memory.update(self.found)
-        return self.checked
 
     def wait(self, timeout: float) -> bool:
         """Wait until the study has settled every reply (True) or ``timeout`` seconds passed."""
@@ -151,7 +147,6 @@ class Ponderer:
             s.start(RANK_SHARE * limit)
             deepened = s.deepen(s.position(board, robot), s.cells, left)
             if deepened.exact:  # the deepening reached the end: the best of the moves left is known
-                self.checked += 1
                 if deepened.score >= 0:
                     found.hold(board, deepened.column)
                     return True
@@ -162,7 +157,6 @@ class Ponderer:
             if loses is None:
                 unsettled.add(deepened.column)
                 continue
-            self.checked += 1
             if not loses:
                 found.hold(board, deepened.column)
                 return True
@@ -170,11 +164,8 @@ class Ponderer:
         return False
 
 
-def timed_study(ponderer: Ponderer, board: Board, robot: int, seconds: float) -> float:
-    """Ponder on ``board`` for at most ``seconds`` (benches and tests: a person who thinks that
-    long); the seconds it took."""
-    t0 = time.perf_counter()
+def timed_study(ponderer: Ponderer, board: Board, robot: int, seconds: float) -> None:
+    """Ponder on ``board`` for at most ``seconds`` (benches: a person who thinks that long)."""
     ponderer.start(board, robot)
     ponderer.wait(seconds)
     ponderer.stop()
-    return time.perf_counter() - t0
