@@ -50,14 +50,14 @@ def main() -> int:
         t0 = time.perf_counter()
         rng = random.Random(args.seed)
         plain_proved = pondered_proved = changed = avoided = found = samples = 0
-        selfplay = Engine(rules)
+        selfplay, paper = Engine(rules), Engine(rules)  # paper's search keeps no table: one engine serves
         while samples < args.positions:
             start = self_play_position(selfplay, rng.randint(8, 16), rng)
             if start is None:
                 continue
             board, person = start
             robot = other(person)
-            reply = Engine(rules).choose(board, person, level="paper", time_limit=1.0, rng=rng).column
+            reply = paper.choose(board, person, level="paper", time_limit=1.0, rng=rng).column
             after = board.copy()
             after.drop(reply, person)
             if rules.outcome_after_move(after) is not None:
