@@ -1,6 +1,6 @@
 """Play-engine figures: correctness, speed, time limits, and match tables.
 
-Run: python bench/engine.py [--only verify,speed,time,match,nodes,exact,families] [--games 100]
+Run: python bench/engine.py [--only verify,speed,time,match,nodes,exact,along,families] [--games 100]
                             [--match-time 2.0] [--levels paper,1,2,3,4,5,perfect]
                             [--random-time 0.5] [--opponents paper,random] [--workers 2] [--seed 0]
                             [--families standard,yrry,...] [--positions 50] [--cap 20] [--json-out F]
@@ -25,6 +25,9 @@ nodes   nodes and seconds to the exact value (and how many values were proved wi
         writes each position's figures, to compare two versions).
 exact   the same positions: time to the exact value, each value checked against
         the plain reference search where it can reach (``REFERENCE_EMPTY`` empty cells).
+along   win/draw/loss solves of every position of ``--positions`` // 10 careful games a family
+        from 12 chips on, in order, on one table kept from one to the next (as in a game,
+        where the cold figures above do not show what one move's search leaves the next).
 families  ``c4drake match`` (experiments.matches) of each of ``--levels`` against
         `paper` on every family: ``--games`` games at ``--match-time`` s a move.
 """
@@ -340,6 +343,17 @@ def fixed_positions(rules: RuleSet, count: int, seed: int, lo: int = 20, hi: int
     return out
 
 
+def careful_game(rules: RuleSet, rng: random.Random) -> list[int]:
+    """The columns of a whole game of careful play."""
+    board, player = rules.new_board(), YELLOW
+    while not board.is_full():
+        board.drop(careful_move(rules, board, player, rng), player)
+        if rules.outcome_after_move(board) is not None:
+            break
+        player = other(player)
+    return [column for _, column in board.history]
+
+
 def nodes(names: list[str], count: int, chips: tuple[int, int], cap: float, check: bool,
           json_out: str | None) -> None:
     what = "exact values against the reference" if check else "nodes"
@@ -371,6 +385,28 @@ def nodes(names: list[str], count: int, chips: tuple[int, int], cap: float, chec
               + (f"; {checked} checked against the reference, {bad} wrong" if check else ""), flush=True)
     if json_out:
         Path(json_out).write_text(json.dumps(record, indent=0) + "\n")
+
+
+def along(names: list[str], games: int, cap: float, first: int = 12) -> None:
+    print(f"== along games: win/draw/loss solves of every position of {games} careful games a family from"
+          f" {first} chips, in order, one table kept, at most {cap:g} s each")
+    for name in names:
+        rules = FAMILIES[name]
+        s = Engine(rules).search
+        rng = random.Random(29 + len(name))
+        seconds, node_count, solved, count = 0.0, 0, 0, 0
+        for _ in range(games):
+            board, player = rules.new_board(), YELLOW
+            for k, column in enumerate(careful_game(rules, rng)):
+                if k >= first:
+                    t0 = s.start(cap)
+                    done = s.solve_wdl(s.position(board, player)) is not None
+                    seconds += time.perf_counter() - t0 if done else cap
+                    node_count, solved, count = node_count + s.nodes, solved + done, count + 1
+                board.drop(column, player)
+                player = other(player)
+        print(f"  {name:{NAME_WIDTH}s}solved {solved:4d}/{count}, {seconds:7.2f} s in all (unsolved count as"
+              f" {cap:g}), {node_count:11d} nodes", flush=True)
 
 
 def family_matches(names: list[str], levels: list[Level], games: int, limit: float, workers: int,
@@ -440,6 +476,8 @@ def main() -> None:
         nodes(names, args.positions, chips, args.cap, False, args.json_out)
     if "exact" in parts:
         nodes(names, args.positions, chips, args.cap, True, None)
+    if "along" in parts:
+        along(names, max(args.positions // 10, 1), args.cap)
     if "families" in parts:
         family_levels = [parse_level(x) for x in args.levels.split(",")]
         family_matches(names, family_levels, args.games, args.match_time, args.workers, args.seed)

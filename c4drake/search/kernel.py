@@ -52,8 +52,11 @@ G_BOTTOM, G_LOSS, G_OWN_ONLY, G_TAKE_EVEN = _base.G_BOTTOM, _base.G_LOSS, _base.
 
 # Transposition table: one int64 array, three words per entry: [key, low, high] with
 # low = (lower bound + VAL_OFFSET) << 21 | depth << 10 | (move + 1) << 2 and high = the
-# upper bound. A bound the entry does not know is NO_BOUND away. Searches to the end
-# (from depth EXACT_DEPTH) keep every bound a position has been given; shallower ones the latest.
+# upper bound. A bound the entry does not know is NO_BOUND away. An entry whose search saw the
+# end (its depth at least the plies left) is true at any depth, so it answers every later search,
+# whatever depth that asks for from whatever root (the next move's searches ask two plies more;
+# docs/design.md has the figures); such entries keep every bound a position has been given,
+# shallower ones the latest.
 # ``history`` holds, per side and cell, how much the search owes to moves there: depth squared
 # for each cut-off, which orders the moves that make as many threats (the history heuristic).
 TT = namedtuple("TT", "slots history")
@@ -87,13 +90,14 @@ def negamax(T, tt, cnt, ctrl, buf, mine, theirs, p, hts, n, alpha, beta, depth, 
 
 
 @jit
-def _store(tt, idx, key, depth, best, alpha0, beta, best_c, cells):
+def _store(tt, idx, key, depth, best, alpha0, beta, best_c, left):
     """Record ``best``, found in the window (alpha0, beta) at ``depth``, as the bound it is.
-    Two searches deeper than the board has cells both saw the end: their bounds are both true."""
+    Two searches at least as deep as the ``left`` plies to the end both saw it: their bounds are
+    both true."""
     slots = tt.slots
     lo = -NO_BOUND
     hi = NO_BOUND
-    if depth > cells and slots[idx] == key and ((slots[idx + 1] >> 10) & 2047) > cells:
+    if depth >= left and slots[idx] == key and ((slots[idx + 1] >> 10) & 2047) >= left:
         lo = (slots[idx + 1] >> 21) - VAL_OFFSET
         hi = slots[idx + 2]
     if best <= alpha0:
@@ -202,10 +206,10 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
             packed = tt.slots[idx + 1]
             tt_move = ((packed >> 2) & 255) - 1
             d = (packed >> 10) & 2047
-            if d >= depth:
+            if d >= depth or d >= cells - n:  # deep enough, or it saw the end
                 lo = (packed >> 21) - VAL_OFFSET
                 hi = tt.slots[idx + 2]
-                if d < EXACT_DEPTH and ((lo > -NO_BOUND and -SCALE < lo < SCALE)
+                if d < cells - n and ((lo > -NO_BOUND and -SCALE < lo < SCALE)
                                         or (hi < NO_BOUND and -SCALE < hi < SCALE)):
                     cnt[2] = 1
                 if lo == hi or lo >= beta:
@@ -354,7 +358,7 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
         ordered = True
 
     if use_tt:
-        _store(tt, idx, key, depth, best, alpha0, beta, best_c, cells)
+        _store(tt, idx, key, depth, best, alpha0, beta, best_c, cells - n)
     return best
 
 

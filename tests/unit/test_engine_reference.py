@@ -7,6 +7,8 @@ a one-sided winner list, and one that take-even's bounds cut (``between``).
 """
 from __future__ import annotations
 
+import random
+
 import pytest
 
 from c4drake.game.board import YELLOW, Board, other
@@ -31,6 +33,27 @@ def test_exact_values_match_reference(name, rows, columns, count, played):
         got = (analysis.value, analysis.plies, analysis.best_moves)
         assert got == reference_solve(rules, board, player), (name, board.history, player)
 
+
+@pytest.mark.parametrize("name", VARIANTS)
+def test_one_table_solves_every_position_along_a_game_as_the_reference_does(name):
+    """The table is kept from move to move, as in a game: a position the last move's search to
+    the end stored is asked again from a later root, for a depth of its own, and must be answered
+    truly (and a search that ends on such entries must still count as one that saw the end)."""
+    rules = variant(name, 5, 4)
+    engine = Engine(rules)
+    rng = random.Random(len(name))
+    for _ in range(2):
+        board, player = rules.new_board(), YELLOW
+        while not board.history or (rules.outcome_after_move(board) is None and not board.is_full()):
+            if len(board.history) >= 6:
+                analysis = engine.solve(board, player, time_limit=60)
+                got = (analysis.value, analysis.plies, analysis.best_moves)
+                assert got == reference_solve(rules, board, player), (name, board.history, player)
+                deepened = engine.search.deepen(engine.search.position(board, player), 3)
+                if deepened.exact:
+                    assert engine.search.ending(deepened.score, len(board.history)).value == analysis.value
+            board.drop(rng.choice(board.legal_moves()), player)
+            player = other(player)
 
 def test_pure_kernel_agrees_with_compiled_kernel():
     rules = variant("capped", 5, 4)
