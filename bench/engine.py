@@ -45,6 +45,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not an installed one
 
+from c4drake.experiments.matches import PROVE_TIME  # noqa: E402
+from c4drake.experiments.matches import play_match as match_levels  # noqa: E402
 from c4drake.game.board import RED, YELLOW, Board, other  # noqa: E402
 from c4drake.game.match import opening, play_game, random_chooser  # noqa: E402
 from c4drake.game.rules import Condition, RuleSet, standard  # noqa: E402
@@ -410,17 +412,15 @@ def along(names: list[str], games: int, cap: float, first: int = 12) -> None:
 
 
 def family_matches(names: list[str], levels: list[Level], games: int, limit: float, workers: int,
-                   seed: int) -> None:
-    from c4drake.experiments.matches import play_match as match_levels
-
+                   seed: int, prove_time: float) -> None:
     print(f"== families: each level against paper, {games} games a family at {limit:g} s a move "
-          f"(seed {seed}); wins, losses (forced), draws of the level")
+          f"(seed {seed}); wins, losses (forced: proved lost from the opening in {prove_time:g} s), draws of the level")
     jobs = [(name, level, k) for name in names for level in levels for k in range(workers)]
     per = -(-games // workers)
     t0 = time.perf_counter()
     with ProcessPoolExecutor(max_workers=workers) as pool:
         futures = {job: pool.submit(match_levels, FAMILIES[job[0]], job[1], "paper",
-                                    min(per, games - job[2] * per), limit, seed * 1000 + job[2])
+                                    min(per, games - job[2] * per), limit, seed * 1000 + job[2], prove_time)
                    for job in jobs if games - job[2] * per > 0}
         results = {job: f.result() for job, f in futures.items()}
     print(f"  {'family':{NAME_WIDTH}s}" + "".join(f"{str(level):>22s}" for level in levels))
@@ -449,6 +449,8 @@ def main() -> None:
     ap.add_argument("--random-time", type=float, default=0.5, help="seconds per move against random play")
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--seed", type=int, default=0, help="match seed: another set of random openings and tie-breaks")
+    ap.add_argument("--prove-time", type=float, default=PROVE_TIME,
+                    help="families: seconds to prove a lost game lost from its opening (c4drake match --prove)")
     ap.add_argument("--families", default=",".join(FAMILIES), help="families for nodes, exact and families")
     ap.add_argument("--positions", type=int, default=50, help="fixed positions per family (nodes, exact)")
     ap.add_argument("--chips", default="20-26", help="chips on the board of the fixed positions (nodes, exact)")
@@ -480,7 +482,7 @@ def main() -> None:
         along(names, max(args.positions // 10, 1), args.cap)
     if "families" in parts:
         family_levels = [parse_level(x) for x in args.levels.split(",")]
-        family_matches(names, family_levels, args.games, args.match_time, args.workers, args.seed)
+        family_matches(names, family_levels, args.games, args.match_time, args.workers, args.seed, args.prove_time)
     sys.stdout.flush()
 
 

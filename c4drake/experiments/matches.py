@@ -25,6 +25,7 @@ from c4drake.search.engine import Engine
 from c4drake.search.levels import Level, learns
 
 OPENING_PLIES = 2
+PROVE_TIME = 180.0  # seconds, by default, to prove a lost game lost from its opening (counted forced)
 LEARN_TIME = 60.0  # seconds, after a game `perfect` lost, to prove which of its moves lost it (memory)
 
 
@@ -63,10 +64,11 @@ def lost_from_the_start(engine: Engine, board: Board, side: int, prove_time: flo
 
 
 def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, time_limit: float = 1.0,
-               seed: int = 0, prove_time: float = 180.0,
+               seed: int = 0, prove_time: float = PROVE_TIME,
                progress: Callable[[MatchResult], None] | None = None) -> MatchResult:
-    """``games`` games of ``level_a`` against ``level_b`` (see the module docstring); ``progress``
-    is given the result so far after each game (a match at 2 s a move takes many minutes)."""
+    """``games`` games of ``level_a`` against ``level_b`` (see the module docstring), each lost game's
+    opening given ``prove_time`` seconds to be proved lost; ``progress`` is given the result so far
+    after each game (a match at 2 s a move takes many minutes)."""
     openings = random.Random(seed)
     engines = {"a": Engine(rules), "b": Engine(rules)}
     noise = {"a": random.Random(seed * 2 + 1), "b": random.Random(seed * 2 + 2)}

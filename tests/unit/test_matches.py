@@ -7,7 +7,7 @@ import pty
 import subprocess
 import sys
 
-from c4drake.experiments.matches import play_match
+from c4drake.experiments.matches import PROVE_TIME, play_match
 from c4drake.game.rules import Condition, RuleSet, standard
 
 FIRST_TO_THE_MIDDLE = RuleSet([Condition("middle", ((0, 0, "own"),), ((0, 3),))])
@@ -47,10 +47,13 @@ def test_match_command_prints_one_json_line_per_rules_file(tmp_path) -> None:
     lines = [json.loads(line) for line in out.stdout.strip().splitlines()]
     assert len(lines) == 2 and lines[0] == lines[1]
     assert set(lines[-1]) == {"wins", "losses", "draws", "games", "forced"} and lines[-1]["games"] == 2
-    text = subprocess.run(cmd[:-1], capture_output=True, text=True)
+    text = subprocess.run(cmd[:-1] + ["--prove", "0.5"], capture_output=True, text=True)
     assert text.returncode == 0 and "middle.json" in text.stdout and "forced" in text.stdout
+    usage = subprocess.run([sys.executable, "-m", "c4drake", "match", "--help"], capture_output=True, text=True)
+    assert f"(default {PROVE_TIME:g})" in " ".join(usage.stdout.split())  # the help says the match's own
     for bad in (["--levels", "2"], ["--levels", "2,9"], ["--levels", "2,3", "--time", "-1"],
-                ["--levels", "2,3", "--games", "0"], ["--levels", "2,3", "--time", "nan"]):
+                ["--levels", "2,3", "--games", "0"], ["--levels", "2,3", "--time", "nan"],
+                ["--levels", "2,3", "--prove", "0"]):
         err = subprocess.run([sys.executable, "-m", "c4drake", "match", *bad], capture_output=True, text=True)
         assert err.returncode == 2 and "error: argument" in err.stderr and "Traceback" not in err.stderr
 
