@@ -6,9 +6,10 @@ moves drawn uniformly from the seed. Prints A's wins, losses and draws; with
 `--json` the last line of standard output is
 `{"wins": W, "losses": L, "draws": D, "games": N, "forced": F}`, F counting the
 lost games whose position after the opening moves the engine proved lost for
-A's side, in S seconds a game (--prove, default 180: some take minutes). Several `--rules` files print a table (with `--json`, one line per
-file, in order). Where standard error is a terminal, one line there says how
-far the match has got.
+A's side, in S seconds a game (--prove, default 180: some proofs take minutes).
+Several `--rules` files print a table (with `--json`, one line per file, in
+order). Where standard error is a terminal, one line there says how far the
+match has got.
 """
 from __future__ import annotations
 
@@ -66,8 +67,9 @@ def _match(args: argparse.Namespace) -> int:
     for path in files:
         rules = RuleSet.load(path) if path is not None else standard()
         name = path.name if path is not None else "standard"
-        res = play_match(rules, level_a, level_b, args.games, args.time, args.seed,
-                         PROVE_TIME if args.prove is None else args.prove, progress=_progress(name, args.games) if terminal else None)
+        prove = PROVE_TIME if args.prove is None else args.prove
+        res = play_match(rules, level_a, level_b, args.games, args.time, args.seed, prove,
+                         progress=_progress(name, args.games) if terminal else None)
         if terminal:
             print(file=sys.stderr)
         rows.append((name, res))
