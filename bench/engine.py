@@ -414,7 +414,8 @@ def along(names: list[str], games: int, cap: float, first: int = 12) -> None:
 def family_matches(names: list[str], levels: list[Level], games: int, limit: float, workers: int,
                    seed: int, prove_time: float) -> None:
     print(f"== families: each level against paper, {games} games a family at {limit:g} s a move "
-          f"(seed {seed}); wins, losses (forced: proved lost from the opening in {prove_time:g} s), draws of the level")
+          f"(seed {seed}); wins, losses (forced: proved lost from the opening in {prove_time:g} s), draws of"
+          " the level")
     jobs = [(name, level, k) for name in names for level in levels for k in range(workers)]
     per = -(-games // workers)
     t0 = time.perf_counter()
