@@ -11,7 +11,7 @@ import json
 
 from c4drake.game.board import Board, BoardError, other
 from c4drake.game.rules import RuleSet, standard
-from c4drake.search.engine import Engine
+from c4drake.search.engine import Engine, table_bits
 
 
 def add_parser(sub: argparse._SubParsersAction) -> None:
@@ -21,7 +21,8 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
                    help="0-based column digits from the empty board, players alternating from yellow"
                         " ('' = empty board)")
     p.add_argument("--rules", metavar="FILE", help="rules file (default: the standard game)")
-    p.add_argument("--time", type=float, default=10.0, metavar="SECONDS", help="time limit (default 10)")
+    p.add_argument("--time", type=float, default=10.0, metavar="SECONDS",
+                   help="time limit (default 10; a minute or more gets a search table of 400 MB, not 48)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(func=run)
 
@@ -52,7 +53,7 @@ def run(args: argparse.Namespace) -> int:
     if not args.time > 0:
         raise ValueError(f"--time must be positive, got {args.time}")
     board, player = position(rules, args.moves)
-    result = Engine(rules).solve(board, player, args.time)
+    result = Engine(rules, table_bits(args.time)).solve(board, player, args.time)
     if args.json:
         print(json.dumps(result.to_dict()))
         return 0

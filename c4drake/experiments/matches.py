@@ -21,7 +21,7 @@ from c4drake.game.board import RED, YELLOW, Board, other
 from c4drake.game.match import opening, play_game
 from c4drake.game.rules import RuleSet
 from c4drake.search.deeper import prove_deeper
-from c4drake.search.engine import Engine
+from c4drake.search.engine import Engine, table_bits
 from c4drake.search.levels import Level, learns
 
 OPENING_PLIES = 2
@@ -71,6 +71,7 @@ def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, 
     after each game (a match at 2 s a move takes many minutes)."""
     openings = random.Random(seed)
     engines = {"a": Engine(rules), "b": Engine(rules)}
+    prover: Engine | None = None  # for the proofs of lost openings, with a table for minutes (made at the first)
     noise = {"a": random.Random(seed * 2 + 1), "b": random.Random(seed * 2 + 2)}
     result = MatchResult()
     for g in range(games):
@@ -89,8 +90,11 @@ def play_match(rules: RuleSet, level_a: Level, level_b: Level, games: int = 20, 
             result.lost.append(f"{'yellow' if side_a == YELLOW else 'red'}: {played.moves}")
             start = Board.from_moves(played.moves[:OPENING_PLIES], rules.rows, rules.columns)
             # decided by the random opening itself, or lost from the position after it
-            if len(played.moves) <= OPENING_PLIES or lost_from_the_start(engines["a"], start, side_a, prove_time):
+            if len(played.moves) <= OPENING_PLIES:
                 result.forced += 1
+            else:
+                prover = prover or Engine(rules, table_bits(prove_time))
+                result.forced += lost_from_the_start(prover, start, side_a, prove_time)
         for side, key, level in ((side_a, "a", level_a), (other(side_a), "b", level_b)):
             if played.outcome == other(side) and learns(level):
                 engine = engines[key]

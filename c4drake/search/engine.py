@@ -52,6 +52,18 @@ from c4drake.search.results import Deepening, Solved
 from c4drake.search.searcher import INF, SCALE, EngineError, Position, Searcher
 from c4drake.search.tables import compile_rules
 
+TABLE_BITS = 21  # the search table: 2**21 entries (48 MB), for moves of seconds
+LONG_SEARCH = 60.0  # seconds: a search this long fills that table many times over (2-3 million nodes a second)
+# ... so it gets 2**24 entries (400 MB): house's (standard plus a 2x2 square) "65" is proved lost
+# for yellow in 478 s with them, and not settled in 700 s with 2**21
+LONG_TABLE_BITS = 24
+
+
+def table_bits(seconds: float) -> int:
+    """The size (bits) of the table for an engine whose searches take up to ``seconds`` each."""
+    return LONG_TABLE_BITS if seconds >= LONG_SEARCH else TABLE_BITS
+
+
 Refuter = Callable[[int, float], bool]  # (column, until): is the move proved to lose by then?
 Known = tuple[frozenset[int], frozenset[int]] | None  # a position's moves proved to lose, and to hold
 
@@ -85,7 +97,7 @@ class Choice:
 class Engine:
     """One rule set, compiled once, played at any level and solved on request."""
 
-    def __init__(self, rules: RuleSet, tt_bits: int = 21, pure: bool = False,
+    def __init__(self, rules: RuleSet, tt_bits: int = TABLE_BITS, pure: bool = False,
                  weights: tuple[int, ...] = WEIGHTS) -> None:
         """``pure`` forces the uncompiled kernel (tests compare the two back ends);
         ``weights`` replaces the evaluation weights (benches tune them)."""
