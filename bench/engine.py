@@ -328,32 +328,29 @@ def careful_move(rules: RuleSet, board: Board, player: int, rng: random.Random) 
     return rng.choice(quiet or safe or legal)
 
 
+def careful_play(rules: RuleSet, rng: random.Random, moves: int) -> tuple[Board, int, bool]:
+    """Up to ``moves`` moves of careful play from the empty board: the board, the player to move,
+    and whether the game is over."""
+    board, player = rules.new_board(), YELLOW
+    for _ in range(moves):
+        if board.is_full():
+            break
+        board.drop(careful_move(rules, board, player, rng), player)
+        if rules.outcome_after_move(board) is not None:
+            return board, player, True
+        player = other(player)
+    return board, player, board.is_full()
+
+
 def fixed_positions(rules: RuleSet, count: int, seed: int, lo: int = 20, hi: int = 26) -> list[tuple[Board, int]]:
     """``count`` unfinished positions with ``lo``-``hi`` chips from careful play (the same on every version)."""
     rng = random.Random(seed)
     out: list[tuple[Board, int]] = []
     while len(out) < count:
-        played = rng.randint(lo, hi)
-        board, player = rules.new_board(), YELLOW
-        for _ in range(played):
-            board.drop(careful_move(rules, board, player, rng), player)
-            if rules.outcome_after_move(board) is not None:
-                break
-            player = other(player)
-        else:
+        board, player, over = careful_play(rules, rng, rng.randint(lo, hi))
+        if not over:
             out.append((board, player))
     return out
-
-
-def careful_game(rules: RuleSet, rng: random.Random) -> list[int]:
-    """The columns of a whole game of careful play."""
-    board, player = rules.new_board(), YELLOW
-    while not board.is_full():
-        board.drop(careful_move(rules, board, player, rng), player)
-        if rules.outcome_after_move(board) is not None:
-            break
-        player = other(player)
-    return [column for _, column in board.history]
 
 
 def nodes(names: list[str], count: int, chips: tuple[int, int], cap: float, check: bool,
@@ -398,8 +395,9 @@ def along(names: list[str], games: int, cap: float, first: int = 12) -> None:
         rng = random.Random(29 + len(name))
         seconds, node_count, solved, count = 0.0, 0, 0, 0
         for _ in range(games):
+            game, _, _ = careful_play(rules, rng, rules.rows * rules.columns)
             board, player = rules.new_board(), YELLOW
-            for k, column in enumerate(careful_game(rules, rng)):
+            for k, (_, column) in enumerate(game.history):
                 if k >= first:
                     t0 = s.start(cap)
                     done = s.solve_wdl(s.position(board, player)) is not None
