@@ -52,10 +52,11 @@ from c4drake.search.results import Deepening, Solved
 from c4drake.search.searcher import INF, SCALE, EngineError, Position, Searcher
 from c4drake.search.tables import compile_rules
 
-TABLE_BITS = 21  # the search table: 2**21 entries (48 MB), for moves of seconds
-LONG_SEARCH = 60.0  # seconds: a search this long fills that table many times over (2-3 million nodes a second)
-# ... so it gets 2**24 entries (400 MB): house's (standard plus a 2x2 square) "65" is proved lost
-# for yellow in 478 s with them, and not settled in 700 s with 2**21
+# The search table: 2**21 entries (48 MB) for moves of seconds. A search of LONG_SEARCH seconds or
+# more (2-3 million nodes a second) would fill it many times over, so it gets 2**24 (400 MB): house's
+# (standard plus a 2x2 square) "65" is proved lost for yellow in 478 s with them, not in 700 s without.
+TABLE_BITS = 21
+LONG_SEARCH = 60.0
 LONG_TABLE_BITS = 24
 
 

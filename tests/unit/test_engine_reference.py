@@ -55,6 +55,7 @@ def test_one_table_solves_every_position_along_a_game_as_the_reference_does(name
             board.drop(rng.choice(board.legal_moves()), player)
             player = other(player)
 
+
 def test_pure_kernel_agrees_with_compiled_kernel():
     rules = variant("capped", 5, 4)
     fast, slow = Engine(rules), Engine(rules, pure=True)
