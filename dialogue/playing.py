@@ -109,8 +109,8 @@ def ask_for_move(d: Conversation) -> None:
 
 def stop_thinking(d: Conversation) -> None:
     """End the robot's pondering in the person's turn (at the person's drop, the game's end, the
-    session's; the robot's turn makes sure): what it proved joins the engine's memory. A study that failed is said, once, and
-    the robot plays on without pondering (it is only an aid)."""
+    session's; the robot's turn makes sure): what it proved joins the engine's memory. A study
+    that failed is said, once, and the robot plays on without pondering (it is only an aid)."""
     g = d.game
     if g is None or g.ponder is None:
         return

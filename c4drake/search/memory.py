@@ -121,7 +121,8 @@ class LossMemory:
                 # the walk stops at the first move it does not prove, so earliest is the position the
                 # reply to this move reached: where every move there loses, so does this one
                 learned += self.study(loses, earliest, side, time.perf_counter() + left / 2, whole=True)
-                proved = self.lost(earliest) or self._check(loses, board, side, column, (until - time.perf_counter()) / 2)
+                half = (until - time.perf_counter()) / 2
+                proved = self.lost(earliest) or self._check(loses, board, side, column, half)
             if not proved:
                 break
             self.remember(board, column)
