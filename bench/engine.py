@@ -45,14 +45,13 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not an installed one
 
-from c4drake.experiments.matches import PROVE_TIME  # noqa: E402
 from c4drake.experiments.matches import play_match as match_levels  # noqa: E402
 from c4drake.game.board import RED, YELLOW, Board, other  # noqa: E402
 from c4drake.game.match import opening, play_game, random_chooser  # noqa: E402
 from c4drake.game.rules import Condition, RuleSet, standard  # noqa: E402
 from c4drake.search import kernel  # noqa: E402
 from c4drake.search.engine import Engine  # noqa: E402
-from c4drake.search.levels import Level, parse_level  # noqa: E402
+from c4drake.search.levels import PROVE_TIME, Level, parse_level  # noqa: E402
 from c4drake.search.reference import VARIANTS, random_positions, reference_solve, variant  # noqa: E402
 
 

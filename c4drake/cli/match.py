@@ -6,7 +6,7 @@ moves drawn uniformly from the seed. Prints A's wins, losses and draws; with
 `--json` the last line of standard output is
 `{"wins": W, "losses": L, "draws": D, "games": N, "forced": F}`, F counting the
 lost games whose position after the opening moves the engine proved lost for
-A's side, in S seconds a game (--prove, default 180: some proofs take minutes).
+A's side, in S seconds a game (--prove; some proofs take minutes).
 Several `--rules` files print a table (with `--json`, one line per file, in
 order). Where standard error is a terminal, one line there says how far the
 match has got.
@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING
 
 from c4drake.cli.args import positive_int, seconds, seed
 from c4drake.game.rules import RuleSet, standard
-from c4drake.search.levels import LEVEL_NAMES, parse_level
+from c4drake.search.levels import LEVEL_NAMES, PROVE_TIME, parse_level
 
 if TYPE_CHECKING:
     from c4drake.experiments.matches import MatchResult
@@ -48,17 +48,15 @@ def add_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--games", type=positive_int, default=20, help="games per rules file (default 20)")
     p.add_argument("--time", type=seconds, default=1.0, metavar="S", help="seconds a move (default 1)")
     p.add_argument("--seed", type=seed, default=0, help="seed of the openings and the levels' randomness")
-    # the default is the match's own (experiments.matches.PROVE_TIME), not imported here: that
-    # module loads the search kernel, which every other command would then wait for
-    p.add_argument("--prove", type=seconds, metavar="S",
+    p.add_argument("--prove", type=seconds, default=PROVE_TIME, metavar="S",
                    help="seconds to prove a lost game lost from its opening, so that it counts as forced "
-                        "(default 180)")
+                        "(default %(default)g)")
     p.add_argument("--json", action="store_true", help="one JSON line per rules file")
     p.set_defaults(func=_match)
 
 
 def _match(args: argparse.Namespace) -> int:
-    from c4drake.experiments.matches import PROVE_TIME, play_match
+    from c4drake.experiments.matches import play_match
 
     level_a, level_b = args.levels
     files = args.rules or [None]
@@ -67,8 +65,7 @@ def _match(args: argparse.Namespace) -> int:
     for path in files:
         rules = RuleSet.load(path) if path is not None else standard()
         name = path.name if path is not None else "standard"
-        prove = PROVE_TIME if args.prove is None else args.prove
-        res = play_match(rules, level_a, level_b, args.games, args.time, args.seed, prove,
+        res = play_match(rules, level_a, level_b, args.games, args.time, args.seed, args.prove,
                          progress=_progress(name, args.games) if terminal else None)
         if terminal:
             print(file=sys.stderr)

@@ -22,10 +22,9 @@ from c4drake.game.match import opening, play_game
 from c4drake.game.rules import RuleSet
 from c4drake.search.deeper import prove_deeper
 from c4drake.search.engine import Engine, table_bits
-from c4drake.search.levels import Level, learns
+from c4drake.search.levels import PROVE_TIME, Level, learns
 
 OPENING_PLIES = 2
-PROVE_TIME = 180.0  # seconds, by default, to prove a lost game lost from its opening (counted forced)
 LEARN_TIME = 60.0  # seconds, after a game `perfect` lost, to prove which of its moves lost it (memory)
 
 

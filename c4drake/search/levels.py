@@ -163,6 +163,10 @@ DRAW_TRAP_SHARE = 0.7  # in a proven draw, of the time left, for finding traps (
 # in a proven loss, how far the opponent is taken to look ahead when the robot sets it traps: two
 # plies, as the paper's robot and, roughly, a casual player (traps.natural_replies)
 TRAP_DEPTH = 2
+# seconds, by default, a match (`c4drake match --prove`) gives the proof that a lost game's opening was
+# lost, so that the loss counts as forced; here, beside the levels, so that the command line reads it
+# without loading the search kernel
+PROVE_TIME = 180.0
 
 
 def learns(level: Level) -> bool:

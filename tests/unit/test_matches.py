@@ -7,8 +7,9 @@ import pty
 import subprocess
 import sys
 
-from c4drake.experiments.matches import PROVE_TIME, play_match
+from c4drake.experiments.matches import play_match
 from c4drake.game.rules import Condition, RuleSet, standard
+from c4drake.search.levels import PROVE_TIME
 
 FIRST_TO_THE_MIDDLE = RuleSet([Condition("middle", ((0, 0, "own"),), ((0, 3),))])
 
