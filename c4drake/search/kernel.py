@@ -7,9 +7,8 @@ callers. Bit layout as in :mod:`c4drake.game.rules`: bit ``c * (rows + 1) + r``.
 
 After a node's first move the others are scouted with a null window and
 searched again on the full window only when they beat it (principal variation
-search); short of the end, moves that make as many new threats are ordered by
-their history of cut-offs (per side and cell, kept beside the table), which in
-searches to the end cost nodes and so is left out there.
+search); moves that make as many new threats are ordered by their history of
+cut-offs (per side and cell, kept beside the table).
 
 Scores are from the side to move. A win at absolute chip count ``t`` (the
 number of chips on the board once the game is over) scores
@@ -57,8 +56,9 @@ G_BOTTOM, G_LOSS, G_OWN_ONLY, G_TAKE_EVEN = _base.G_BOTTOM, _base.G_LOSS, _base.
 # whatever depth that asks for from whatever root (the next move's searches ask two plies more;
 # docs/design.md has the figures); such entries keep every bound a position has been given,
 # shallower ones the latest.
-# ``history`` holds, per side and cell, how much the search owes to moves there: depth squared
-# for each cut-off, which orders the moves that make as many threats (the history heuristic).
+# ``history`` holds, per side and cell, how much the search owes to moves there: for each cut-off
+# the square of the plies it searched (its depth, or the plies left where it searched to the end),
+# which orders the moves that make as many threats (the history heuristic).
 TT = namedtuple("TT", "slots history")
 HISTORY_CAP = 1 << 30  # a cell's history stops growing here, far below the order score's threat field
 VAL_OFFSET = 1 << 31
@@ -244,13 +244,14 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
             return -SCALE * (cells - n - 1)
 
     # the table move first, on its own: it often cuts off before the others are
-    # ordered; then the rest by most new threats, then, short of the end, by history (to
-    # depth 14 on ten positions of each bench family from a cold table: 1.1 to 7 times fewer
-    # nodes; in searches to the end it cost up to twice the nodes), centre first. buf holds
+    # ordered; then the rest by most new threats, then by history (to depth 14 on ten positions
+    # of each bench family from a cold table: 1.1 to 7 times fewer nodes; in searches to the end
+    # a cut-off counted the search's depth, EXACT_DEPTH, squared, which swamped the rest and
+    # cost up to twice the nodes: it counts the plies left now, see TT), centre first. buf holds
     # STRIDE words per move (see STRIDE) per ply.
     base = n * STRIDE * C
     hist = p * T.geo[G_BITS]
-    by_history = depth <= cells
+    searched = min(depth, cells - n)  # the plies this node's search looks ahead
     m = 0
     # where take-even reasons and one column is odd, the move on top of it (take-even's
     # answer) goes first among the moves that make as many threats: 5-24% fewer nodes to
@@ -288,8 +289,7 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
                 lthrough = one_away_through(T, 2 + p, nb, theirs, b) if has_loss != 0 else 0
                 # new winning cells first; a move that loses at once last; new losing cells cost
                 score = ((popcount(through) * 4 - popcount(lthrough)) << 40) - i
-                if by_history:
-                    score += tt.history[hist + b] << 4
+                score += tt.history[hist + b] << 4
                 if (lose_now >> b) & 1 != 0:
                     score = -(1 << 60) - i
                 elif (answer >> b) & 1 != 0:
@@ -350,8 +350,8 @@ def _negamax(T, tt, cnt, ctrl, buf, mine, theirs, wm, wt, lm, lt, p, hts, n, alp
                     alpha = v
                     if alpha >= beta:
                         cut = True
-                        if by_history and tt.history[hist + b] < HISTORY_CAP:
-                            tt.history[hist + b] += depth * depth
+                        if tt.history[hist + b] < HISTORY_CAP:
+                            tt.history[hist + b] += searched * searched
                         break
         if cut or ordered:
             break
