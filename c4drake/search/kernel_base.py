@@ -258,8 +258,8 @@ def safe_moves(T, p, mine, theirs, playable):
     allowed = playable
     for i in range(T.pl_lo[1 - p], T.pl_lo[2 - p]):
         need = _one_short(T, i, theirs, mine, occ)
-        keep = (need | T.emp[i]) if (need & playable) != 0 else ~(need >> 1)
-        allowed &= keep | ((need != 0) - 1)  # every cell where no cell is needed
+        # (with no cell needed, need is 0 and this keeps every cell)
+        allowed &= (need | T.emp[i]) if (need & playable) != 0 else ~(need >> 1)
     return allowed
 
 
